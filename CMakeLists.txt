@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(isense VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+option(BUILD_SHARED_LIBS "Build isense as a shared library" ON)
+option(ISENSE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ISENSE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+include(GNUInstallDirs)
+set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_FULL_LIBDIR}")
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Ceres REQUIRED)
+find_package(LibArchive REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
+find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
+find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)
+find_library(LIBSVM_LIBRARY svm REQUIRED)
+
+# Warnings on, none left.
+add_library(isense_warnings INTERFACE)
+target_compile_options(isense_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+add_subdirectory(src)
+add_subdirectory(apps/isense)
+
+if(ISENSE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(ISENSE_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+# Package config so another project can find_package(isense) and link isense::isense.
+include(CMakePackageConfigHelpers)
+install(EXPORT isenseTargets NAMESPACE isense:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/isense)
+configure_package_config_file(cmake/isenseConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/isenseConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/isense)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/isenseConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/isenseConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/isenseConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/isense)
+install(DIRECTORY include/isense DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

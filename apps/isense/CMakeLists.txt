@@ -1,0 +1,13 @@
+add_executable(isense_cli
+  main.cpp
+  cli_common.cpp
+  cmd_map.cpp
+  cmd_har.cpp
+  cmd_demo.cpp
+  cmd_groups.cpp
+)
+set_target_properties(isense_cli PROPERTIES OUTPUT_NAME isense)
+target_link_libraries(isense_cli PRIVATE isense::isense isense_warnings CLI11::CLI11
+                      nlohmann_json::nlohmann_json fmt::fmt)
+target_compile_definitions(isense_cli PRIVATE ISENSE_VERSION="${PROJECT_VERSION}")
+install(TARGETS isense_cli EXPORT isenseTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Installs the Debian packages isense needs, only those missing. Idempotent and quiet
+# when everything is present.
+set -euo pipefail
+pkgs=(
+  build-essential cmake pkg-config
+  libeigen3-dev libcli11-dev nlohmann-json3-dev libfmt-dev libnanoflann-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libsvm-dev libfftw3-dev libceres-dev libarchive-dev
+  libplplot-dev plplot-driver-cairo
+  python3-numpy python3-scipy python3-sklearn libsvm-tools xz-utils
+)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+echo "install-deps: installing ${missing[*]}" >&2
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,13 @@
+# core: point sets, I/O, nearest neighbours, error criterion, distance transform.
+target_sources(isense PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/error.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/parallel.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/progress.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/point_set.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/atomic_file.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/csv.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/kdtree.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/error_criterion.cpp
+)
+# Distance transform, grids, rasterization (own list).
+include(${CMAKE_CURRENT_LIST_DIR}/sources_grid.cmake)
