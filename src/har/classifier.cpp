@@ -1,0 +1,74 @@
+#include "isense/har/classifier.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "isense/core/error.hpp"
+#include "isense/har/ann.hpp"
+#include "isense/har/bdm.hpp"
+#include "isense/har/dtw.hpp"
+#include "isense/har/knn.hpp"
+#include "isense/har/lsm.hpp"
+#include "isense/har/rba.hpp"
+#include "isense/har/svm.hpp"
+
+namespace isense::har {
+namespace {
+
+void require(bool ok, const char* field, const char* constraint) {
+  if (!ok) throw core::OptionError(field, constraint);
+}
+
+bool positive(double v) { return std::isfinite(v) && v > 0.0; }
+bool non_negative(double v) { return std::isfinite(v) && v >= 0.0; }
+
+}  // namespace
+
+void ClassifierOptions::Validate() const {
+  require(knn_k >= 1, "knn_k", "must be ≥ 1");
+  require(positive(svm_gamma), "svm_gamma", "must be finite and > 0");
+  require(positive(svm_c), "svm_c", "must be finite and > 0");
+  require(ann_hidden >= 1, "ann_hidden", "must be ≥ 1");
+  require(positive(ann_learning_rate), "ann_learning_rate", "must be finite and > 0");
+  require(positive(ann_init_max), "ann_init_max", "must be finite and > 0");
+  require(non_negative(ann_target_error), "ann_target_error", "must be finite and ≥ 0");
+  require(ann_max_epochs >= 1, "ann_max_epochs", "must be ≥ 1");
+  require(positive(ann_unclassified), "ann_unclassified", "must be finite and > 0");
+  require(non_negative(bdm_ridge), "bdm_ridge", "must be finite and ≥ 0");
+  require(dtw_window >= -1, "dtw_window", "must be ≥ 0, or -1 for no band");
+}
+
+Eigen::VectorXi Classifier::predict(const Eigen::MatrixXd& X) const {
+  const Eigen::MatrixXd s = scores(X);
+  Eigen::VectorXi labels(s.rows());
+  for (Eigen::Index r = 0; r < s.rows(); ++r) {
+    // First maximum; NaN scores never win; a row of NaNs is "unclassified".
+    int best = -1;
+    for (Eigen::Index c = 0; c < s.cols(); ++c)
+      if (!std::isnan(s(r, c)) && (best < 0 || s(r, c) > s(r, best))) best = static_cast<int>(c);
+    labels[r] = best;
+  }
+  return labels;
+}
+
+std::vector<std::string> classifier_names() {
+  return {"bdm", "rba", "lsm", "knn", "dtw1", "dtw2", "svm", "ann"};
+}
+
+std::unique_ptr<Classifier> make_classifier(const std::string& name,
+                                            const ClassifierOptions& options) {
+  options.Validate();
+  if (name == "bdm") return std::make_unique<Bdm>(options);
+  if (name == "rba") return std::make_unique<Rba>(options);
+  if (name == "lsm") return std::make_unique<Lsm>(options);
+  if (name == "knn") return std::make_unique<Knn>(options);
+  if (name == "dtw1") return std::make_unique<Dtw1>(options);
+  if (name == "dtw2") return std::make_unique<Dtw2>(options);
+  if (name == "svm") return std::make_unique<Svm>(options);
+  if (name == "ann") return std::make_unique<Ann>(options);
+  std::string known;
+  for (const auto& n : classifier_names()) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown classifier '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace isense::har
