@@ -1,1 +1,2 @@
-# (filled by its module)
+isense_add_test(cli_tests ${CMAKE_CURRENT_LIST_DIR}/cli_test.cpp)
+add_dependencies(cli_tests isense_cli)

@@ -1,0 +1,183 @@
+#include "isense/har/evaluation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+#include "isense/core/parallel.hpp"
+#include "isense/core/progress.hpp"
+
+namespace isense::har {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+Eigen::MatrixXd rows_of(const Eigen::MatrixXd& m, const std::vector<int>& rows) {
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(rows.size()), m.cols());
+  for (std::size_t i = 0; i < rows.size(); ++i) out.row(static_cast<Eigen::Index>(i)) = m.row(rows[i]);
+  return out;
+}
+
+Eigen::VectorXi rows_of(const Eigen::VectorXi& v, const std::vector<int>& rows) {
+  Eigen::VectorXi out(static_cast<Eigen::Index>(rows.size()));
+  for (std::size_t i = 0; i < rows.size(); ++i) out(static_cast<Eigen::Index>(i)) = v(rows[i]);
+  return out;
+}
+
+struct FoldOutcome {
+  Eigen::VectorXi predicted;
+  Eigen::MatrixXd scores;
+  double train_seconds = 0, pipeline_seconds = 0, predict_seconds = 0;
+  std::size_t model_bytes = 0;
+};
+
+}  // namespace
+
+Mode parse_mode(const std::string& name) {
+  if (name == "thesis") return Mode::Thesis;
+  if (name == "strict") return Mode::Strict;
+  throw std::invalid_argument("unknown mode '" + name + "' (thesis, strict)");
+}
+
+std::string mode_name(Mode mode) { return mode == Mode::Thesis ? "thesis" : "strict"; }
+
+EvaluationResult evaluate(const Eigen::MatrixXd& raw, const Eigen::VectorXi& labels,
+                          const std::vector<int>& subjects, int num_classes,
+                          const std::string& classifier, const EvaluationOptions& options) {
+  if (raw.rows() != labels.size() || static_cast<std::size_t>(raw.rows()) != subjects.size())
+    throw std::invalid_argument("evaluate: features, labels and subjects differ in length");
+  if (num_classes < 2) throw std::invalid_argument("evaluate: need at least 2 classes");
+  if (labels.size() > 0 && (labels.minCoeff() < 0 || labels.maxCoeff() >= num_classes))
+    throw std::invalid_argument("evaluate: label out of range");
+  options.classifier.Validate();
+
+  const std::vector<int> activity(labels.data(), labels.data() + labels.size());
+  const std::vector<Repetition> reps = make_folds(activity, subjects, options.cv);
+
+  ClassifierOptions copt = options.classifier;
+  const unsigned workers = options.threads ? options.threads : core::default_threads();
+  copt.threads = 1;  // parallelism is over folds
+  const std::unique_ptr<Classifier> prototype = make_classifier(classifier, copt);
+
+  // Thesis mode: normalization and reduction fitted once on all data (Sec. 4.5.1).
+  std::unique_ptr<FeaturePipeline> global;
+  Eigen::MatrixXd global_features;
+  if (options.mode == Mode::Thesis) {
+    global = std::make_unique<FeaturePipeline>(options.pipeline);
+    global->fit(raw, labels, num_classes, prototype.get());
+    global_features = global->transform(raw);
+  }
+
+  std::vector<std::pair<int, int>> tasks;
+  for (std::size_t r = 0; r < reps.size(); ++r)
+    for (std::size_t f = 0; f < reps[r].size(); ++f) tasks.emplace_back(static_cast<int>(r), static_cast<int>(f));
+  std::vector<FoldOutcome> outcomes(tasks.size());
+  std::unique_ptr<core::Progress> progress;
+  if (options.progress)
+    progress = std::make_unique<core::Progress>(classifier + " " + cv_name(options.cv.scheme), tasks.size());
+
+  core::parallel_for(tasks.size(), [&](std::size_t t) {
+    const Fold& fold = reps[static_cast<std::size_t>(tasks[t].first)][static_cast<std::size_t>(tasks[t].second)];
+    FoldOutcome& out = outcomes[t];
+    Eigen::MatrixXd train, test;
+    const Eigen::VectorXi y_train = rows_of(labels, fold.train);
+    if (global) {
+      train = rows_of(global_features, fold.train);
+      test = rows_of(global_features, fold.test);
+    } else {
+      const auto t0 = Clock::now();
+      PipelineOptions popt = options.pipeline;
+      popt.threads = 1;
+      FeaturePipeline pipe(popt);
+      const Eigen::MatrixXd raw_train = rows_of(raw, fold.train);
+      pipe.fit(raw_train, y_train, num_classes, prototype.get());
+      train = pipe.transform(raw_train);
+      test = pipe.transform(rows_of(raw, fold.test));
+      out.pipeline_seconds = seconds_since(t0);
+    }
+    auto model = prototype->clone_unfitted();
+    auto t0 = Clock::now();
+    model->fit(train, y_train, num_classes);
+    out.train_seconds = seconds_since(t0);
+    t0 = Clock::now();
+    out.predicted = model->predict(test);
+    out.predict_seconds = seconds_since(t0);
+    if (options.keep_scores && tasks[t].first == 0) out.scores = model->scores(test);
+    if (t == 0) {
+      std::ostringstream ss;
+      model->save(ss);
+      out.model_bytes = ss.str().size();
+    }
+    if (progress) progress->advance();
+  }, workers);
+  progress.reset();
+
+  EvaluationResult res;
+  res.classifier = classifier;
+  res.cv = cv_name(options.cv.scheme);
+  res.mode = mode_name(options.mode);
+  res.reduce = options.pipeline.reduce.str();
+  res.num_classes = num_classes;
+  res.confusion = Eigen::MatrixXi::Zero(num_classes, num_classes);
+  res.unclassified = Eigen::VectorXi::Zero(num_classes);
+  std::vector<long> correct(reps.size(), 0), total(reps.size(), 0);
+  double train_s = 0, pipe_s = 0, predict_s = 0;
+  long predicted_vectors = 0;
+  std::vector<Eigen::MatrixXd> score_blocks;
+  std::vector<int> score_labels;
+  for (std::size_t t = 0; t < tasks.size(); ++t) {
+    const auto [r, f] = tasks[t];
+    const Fold& fold = reps[static_cast<std::size_t>(r)][static_cast<std::size_t>(f)];
+    const FoldOutcome& out = outcomes[t];
+    long fold_correct = 0;
+    for (std::size_t i = 0; i < fold.test.size(); ++i) {
+      const int truth = labels(fold.test[i]);
+      const int pred = out.predicted(static_cast<Eigen::Index>(i));
+      if (pred < 0) ++res.unclassified(truth);
+      else res.confusion(truth, pred) += 1;
+      fold_correct += pred == truth;
+    }
+    correct[static_cast<std::size_t>(r)] += fold_correct;
+    total[static_cast<std::size_t>(r)] += static_cast<long>(fold.test.size());
+    res.accuracy_per_fold.push_back(100.0 * static_cast<double>(fold_correct) / static_cast<double>(fold.test.size()));
+    if (options.cv.scheme == CvScheme::L1O) res.fold_subject.push_back(subjects[static_cast<std::size_t>(fold.test.front())]);
+    train_s += out.train_seconds;
+    pipe_s += out.pipeline_seconds;
+    predict_s += out.predict_seconds;
+    predicted_vectors += static_cast<long>(fold.test.size());
+    if (t == 0) res.model_bytes = out.model_bytes;
+    if (out.scores.size() > 0) {
+      score_blocks.push_back(out.scores);
+      for (int i : fold.test) score_labels.push_back(labels(i));
+    }
+  }
+  for (std::size_t r = 0; r < reps.size(); ++r)
+    res.accuracy_per_repetition.push_back(100.0 * static_cast<double>(correct[r]) / static_cast<double>(total[r]));
+  const double n = static_cast<double>(res.accuracy_per_repetition.size());
+  res.accuracy = std::accumulate(res.accuracy_per_repetition.begin(), res.accuracy_per_repetition.end(), 0.0) / n;
+  double var = 0;
+  for (double a : res.accuracy_per_repetition) var += (a - res.accuracy) * (a - res.accuracy);
+  res.std = n > 1 ? std::sqrt(var / (n - 1)) : 0.0;
+  res.train_seconds_per_fold = train_s / static_cast<double>(tasks.size());
+  res.pipeline_seconds_per_fold = pipe_s / static_cast<double>(tasks.size());
+  res.predict_ms_per_vector = 1e3 * predict_s / static_cast<double>(predicted_vectors);
+  if (!score_blocks.empty()) {
+    Eigen::Index rows = 0;
+    for (const auto& b : score_blocks) rows += b.rows();
+    res.scores.resize(rows, num_classes);
+    Eigen::Index at = 0;
+    for (const auto& b : score_blocks) {
+      res.scores.middleRows(at, b.rows()) = b;
+      at += b.rows();
+    }
+    res.score_labels = Eigen::Map<const Eigen::VectorXi>(score_labels.data(), static_cast<Eigen::Index>(score_labels.size()));
+  }
+  return res;
+}
+
+}  // namespace isense::har

@@ -1,0 +1,145 @@
+#include "isense/har/knn.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <istream>
+#include <limits>
+#include <ostream>
+#include <utility>
+#include <vector>
+
+#include "har/learn_common.hpp"
+#include "har/model_io.hpp"
+
+namespace isense::har {
+namespace {
+
+constexpr int kModelVersion = 1;
+constexpr Eigen::Index kQueryBlock = 64;
+
+/// |q − t|² summed in feature order: the exact distance every neighbour is ranked by.
+double exact_sq_dist(const Eigen::MatrixXd& Q, Eigen::Index qi, const Eigen::MatrixXd& T,
+                     Eigen::Index tj) {
+  double s = 0.0;
+  for (Eigen::Index f = 0; f < Q.cols(); ++f) {
+    const double e = Q(qi, f) - T(tj, f);
+    s += e * e;
+  }
+  return s;
+}
+
+}  // namespace
+
+Knn::Knn(const ClassifierOptions& options) : options_(options) { options_.Validate(); }
+
+void Knn::fit(const Eigen::MatrixXd& X, const Eigen::VectorXi& y, int num_classes) {
+  detail::check_training_set(X, y, num_classes, "knn");
+  train_ = X;
+  labels_ = y;
+  num_classes_ = num_classes;
+  finish_model();
+}
+
+void Knn::finish_model() {
+  train_sq_ = train_.rowwise().squaredNorm();
+  max_train_sq_ = train_sq_.maxCoeff();
+}
+
+// Candidates come from the GEMM form |q|² + |t|² − 2 q·t; its rounding error is below
+// γ·(|q|² + |t|²) with γ ≈ (D + 2)ε for any summation order, so every vector whose
+// approximate distance lies within 2γ(|q|² + max|t|²) of the k-th smallest is re-ranked by
+// its exact distance. The result equals brute force, ties broken by index.
+Knn::Neighbours Knn::neighbours(const Eigen::MatrixXd& X) const {
+  detail::check_query(X, num_features(), "knn");
+  const Eigen::Index n = train_.rows();
+  const Eigen::Index k = std::min<Eigen::Index>(options_.knn_k, n);
+  const double gamma = 4.0 * static_cast<double>(X.cols() + 4) *
+                       std::numeric_limits<double>::epsilon();
+  Neighbours out{Eigen::MatrixXi(X.rows(), k), Eigen::MatrixXd(X.rows(), k)};
+  detail::for_row_blocks(X.rows(), options_.threads, [&](Eigen::Index begin, Eigen::Index end) {
+    const Eigen::MatrixXd Q = X.middleRows(begin, end - begin);
+    Eigen::MatrixXd G(n, Q.rows());
+    G.noalias() = train_ * Q.transpose();
+    std::vector<double> approx(static_cast<std::size_t>(n)), scratch;
+    std::vector<std::pair<double, Eigen::Index>> cand;
+    for (Eigen::Index r = 0; r < Q.rows(); ++r) {
+      const double q_sq = Q.row(r).squaredNorm();
+      for (Eigen::Index j = 0; j < n; ++j)
+        approx[static_cast<std::size_t>(j)] = q_sq + train_sq_[j] - 2.0 * G(j, r);
+      scratch = approx;
+      std::nth_element(scratch.begin(), scratch.begin() + (k - 1), scratch.end());
+      const double cutoff = scratch[static_cast<std::size_t>(k - 1)] +
+                            2.0 * gamma * (q_sq + max_train_sq_);
+      cand.clear();
+      for (Eigen::Index j = 0; j < n; ++j)
+        if (approx[static_cast<std::size_t>(j)] <= cutoff)
+          cand.emplace_back(exact_sq_dist(Q, r, train_, j), j);
+      std::partial_sort(cand.begin(), cand.begin() + k, cand.end());
+      for (Eigen::Index m = 0; m < k; ++m) {
+        out.index(begin + r, m) = static_cast<int>(cand[static_cast<std::size_t>(m)].second);
+        out.distance(begin + r, m) = std::sqrt(cand[static_cast<std::size_t>(m)].first);
+      }
+    }
+  }, kQueryBlock);
+  return out;
+}
+
+Eigen::MatrixXd Knn::scores(const Eigen::MatrixXd& X) const {
+  const Neighbours nb = neighbours(X);
+  Eigen::MatrixXd s = Eigen::MatrixXd::Zero(X.rows(), num_classes_);
+  const double w = 1.0 / static_cast<double>(nb.index.cols());
+  for (Eigen::Index i = 0; i < nb.index.rows(); ++i)
+    for (Eigen::Index m = 0; m < nb.index.cols(); ++m) s(i, labels_[nb.index(i, m)]) += w;
+  return s;
+}
+
+Eigen::VectorXi Knn::predict(const Eigen::MatrixXd& X) const {
+  const Neighbours nb = neighbours(X);
+  Eigen::VectorXi out(X.rows());
+  std::vector<int> votes(static_cast<std::size_t>(num_classes_));
+  std::vector<double> dist_sum(static_cast<std::size_t>(num_classes_));
+  for (Eigen::Index i = 0; i < nb.index.rows(); ++i) {
+    std::fill(votes.begin(), votes.end(), 0);
+    std::fill(dist_sum.begin(), dist_sum.end(), 0.0);
+    for (Eigen::Index m = 0; m < nb.index.cols(); ++m) {
+      const auto c = static_cast<std::size_t>(labels_[nb.index(i, m)]);
+      ++votes[c];
+      dist_sum[c] += nb.distance(i, m);
+    }
+    std::size_t best = 0;
+    for (std::size_t c = 1; c < votes.size(); ++c)
+      if (votes[c] > votes[best] || (votes[c] == votes[best] && dist_sum[c] < dist_sum[best]))
+        best = c;
+    out[i] = static_cast<int>(best);
+  }
+  return out;
+}
+
+void Knn::save(std::ostream& out) const {
+  detail::ModelWriter w(out, "knn", kModelVersion);
+  w.count("classes", num_classes_);
+  w.count("features", num_features());
+  w.count("vectors", train_.rows());
+  w.ints("labels", labels_);
+  w.matrix("vectors", train_);
+  w.finish();
+}
+
+void Knn::load(std::istream& in) {
+  detail::ModelReader r(in, "knn", kModelVersion);
+  const auto c = r.count("classes", 1, std::numeric_limits<int>::max());
+  const auto d = r.count("features", 1, std::numeric_limits<int>::max());
+  const auto n = r.count("vectors", 1, std::numeric_limits<int>::max());
+  Eigen::VectorXi labels = r.ints("labels", n, 0, static_cast<int>(c - 1));
+  Eigen::MatrixXd train = r.matrix("vectors", n, d);
+  r.finish();
+  if (!train.allFinite()) r.fail("non-finite training vector");
+  num_classes_ = static_cast<int>(c);
+  labels_ = std::move(labels);
+  train_ = std::move(train);
+  finish_model();
+}
+
+std::unique_ptr<Classifier> Knn::clone_unfitted() const { return std::make_unique<Knn>(options_); }
+
+}  // namespace isense::har
