@@ -1,12 +1,136 @@
-// `isense demo`: every capability on embedded defaults.
+// `isense demo`: every capability on embedded defaults; outputs and a summary in --out.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
 #include "cli_common.hpp"
+#include "har_json.hpp"
+#include "isense/core/atomic_file.hpp"
+#include "isense/core/csv.hpp"
+#include "isense/core/data_dir.hpp"
+#include "isense/core/distance_transform.hpp"
+#include "isense/core/error_criterion.hpp"
+#include "isense/core/grid.hpp"
+#include "isense/core/raster.hpp"
+#include "isense/har/dataset.hpp"
+#include "isense/har/evaluation.hpp"
+#include "isense/har/features.hpp"
+#include "isense/har/model_file.hpp"
+#include "isense/report/confusion_matrix.hpp"
+#include "isense/report/raster_image.hpp"
 
 namespace isense::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+/// Ch. 2 geometry: E(measured, reference) and the distance map of the reference.
+nlohmann::json demo_map(const fs::path& out, std::string& summary) {
+  const auto t0 = Clock::now();
+  const fs::path dir = core::embedded_data_dir() / "maps";
+  const core::PointSet ref = core::read_points_csv(dir / "demo-reference.csv");
+  const core::PointSet meas = core::read_points_csv(dir / "demo-measured.csv");
+  const auto e = core::error_criterion(meas, ref);
+  // 525 × 525 cells over the room, the thesis's map size (Sec. 2.3).
+  core::GridGeometry g = core::grid_covering(ref, 3.0 / 525.0, 0.1);
+  const auto raster = core::rasterize(ref, g);
+  const auto edt = core::distance_transform(raster.occupied);
+  report::RasterImage img;
+  img.values.resize(static_cast<Eigen::Index>(g.rows), static_cast<Eigen::Index>(g.cols));
+  for (std::size_t r = 0; r < g.rows; ++r)
+    for (std::size_t c = 0; c < g.cols; ++c)
+      img.values(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = edt.distance(r, c) * g.resolution;
+  img.origin_x = g.x0 - 0.5 * g.resolution;
+  img.origin_y = g.y0 - 0.5 * g.resolution;
+  img.resolution = g.resolution;
+  img.color_map = report::ColorMap::kViridis;
+  img.color_bar_label = "distance to the reference map (m)";
+  img.title = fmt::format("Distance map of the reference; E(measured, reference) = {:.4f} m", e.error);
+  img.x_label = "x (m)";
+  img.y_label = "y (m)";
+  img.width_px = 900;
+  img.height_px = 800;
+  img.point_sets.push_back({"measured", meas, report::Color{255, 80, 80}, report::Marker::kDot, 1.5});
+  report::write_raster_image(out / "map-distance.png", img);
+  summary += fmt::format("- map: E(measured, reference) = {:.4f} m (measured→reference {:.4f}, reference→measured "
+                         "{:.4f}); distance transform of a {}×{} grid in {:.1f} ms → map-distance.png\n",
+                         e.error, e.a_to_b, e.b_to_a, g.rows, g.cols, 1e3 * edt.seconds);
+  return {{"error", e.error}, {"a_to_b", e.a_to_b}, {"b_to_a", e.b_to_a}, {"grid", {g.rows, g.cols}},
+          {"edt_seconds", edt.seconds}, {"seconds", since(t0)}};
+}
+
+/// Ch. 4 on the embedded real subset: P-fold k-NN, and train/predict on a held-out subject.
+nlohmann::json demo_har(const fs::path& out, const Context& ctx, std::string& summary) {
+  const auto t0 = Clock::now();
+  const har::Dataset data = har::load_dataset(har::embedded_data_path());
+  const Eigen::MatrixXd raw = har::extract_features(data, ctx.threads);
+  const Eigen::VectorXi y = Eigen::Map<const Eigen::VectorXi>(data.activity.data(), static_cast<Eigen::Index>(data.size()));
+  har::EvaluationOptions opt;
+  opt.cv.scheme = har::CvScheme::PFold;
+  opt.cv.repeats = 1;
+  opt.cv.seed = ctx.seed;
+  opt.threads = ctx.threads;
+  opt.progress = false;
+  const auto r = har::evaluate(raw, y, data.subject, har::kNumActivities, "knn", opt);
+  report::ConfusionMatrixPlot p;
+  p.counts = r.confusion;
+  for (int c = 0; c < har::kNumActivities; ++c) p.class_names.push_back("A" + std::to_string(c + 1));
+  p.title = fmt::format("k-NN, P-fold on the embedded subset ({:.1f} %)", r.accuracy);
+  p.cell_text = report::CellText::kCount;
+  p.width_px = 1000;
+  p.height_px = 900;
+  report::write_confusion_matrix(out / "har-confusion.png", p);
+  // Train on subjects 1-7, predict subject 8 (never seen).
+  har::Dataset train, test;
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    har::Dataset& d = data.subject[i] == har::kNumSubjects - 1 ? test : train;
+    d.signals.push_back(data.signals[i]);
+    d.activity.push_back(data.activity[i]);
+    d.subject.push_back(data.subject[i]);
+    d.segment.push_back(data.segment[i]);
+    d.source.push_back(data.source[i]);
+  }
+  har::ClassifierOptions copt;
+  copt.seed = ctx.seed;
+  const auto model = har::train_model(train, "knn", {}, copt);
+  har::save_model(out / "har-knn.model", model);
+  const auto preds = har::predict_segments(har::load_model(out / "har-knn.model"), test.signals, test.source);
+  int correct = 0;
+  for (std::size_t i = 0; i < preds.size(); ++i) correct += preds[i].label == test.activity[i];
+  const double held_out = 100.0 * correct / static_cast<double>(std::max<std::size_t>(1, preds.size()));
+  summary += fmt::format("- har: {} real segments, 1,170 features; k-NN (k=7) P-fold {:.1f} % → har-confusion.png; "
+                         "model trained on subjects 1-7 → har-knn.model, {:.1f} % on subject 8 ({} segments)\n",
+                         data.size(), r.accuracy, held_out, preds.size());
+  nlohmann::json j = to_json(r);
+  j.erase("confusion");
+  return {{"segments", data.size()}, {"pfold_knn", j}, {"held_out_subject_accuracy", held_out}, {"seconds", since(t0)}};
+}
+
+void run_demo(const fs::path& out, const Context& ctx) {
+  fs::create_directories(out);
+  std::string summary = "# isense demo\n\nEvery capability on its embedded default:\n\n";
+  nlohmann::json j;
+  j["map"] = demo_map(out, summary);
+  j["har"] = demo_har(out, ctx, summary);
+  j["seed"] = ctx.seed;
+  core::write_file_atomic(out / "summary.md", summary);
+  core::write_file_atomic(out / "summary.json", j.dump(2) + "\n");
+  if (ctx.json) print_json(j);
+  else std::cout << summary << "\nOutputs in " << out.string() << "/\n";
+}
+
+}  // namespace
 
 void register_demo(CLI::App& root, Context& ctx) {
   auto* demo = root.add_subcommand("demo", "Run every capability on embedded defaults; outputs in --out");
-  (void)demo;
-  (void)ctx;
+  auto out = std::make_shared<std::string>("out/demo");
+  demo->add_option("--out", *out, "Output directory")->capture_default_str();
+  on_run(demo, ctx, [out, &ctx] { run_demo(*out, ctx); });
 }
 
 }  // namespace isense::cli

@@ -10,6 +10,10 @@
 #include "isense/core/error.hpp"
 #include "isense/core/parallel.hpp"
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 namespace isense::core {
 namespace {
 
@@ -18,6 +22,38 @@ namespace {
 constexpr std::int32_t kInf = std::int32_t{1} << 30;
 // Columns per task in the column pass: wide enough for contiguous vector loads.
 constexpr std::size_t kColumnBlock = 256;
+
+/// Asks the kernel to back the 2 MiB-aligned interior of [p, p + bytes) with huge pages.
+/// Large buffers are fresh mmap()s on every call, and first-touch faults on 4 KiB pages
+/// cost more than the transform itself (measured: 250 ms vs 23 ms for the 80 MB of a
+/// 2048² transform on the reference VM). Only a hint: contents are unaffected and a
+/// failure or a non-Linux system just means ordinary pages.
+void advise_huge_pages([[maybe_unused]] void* p, [[maybe_unused]] std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(kHuge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#endif
+}
+
+/// n copies of fill in a buffer reserved (untouched) and advised before it is written.
+template <typename T>
+std::vector<T> cells(std::size_t n, T fill) {
+  std::vector<T> v;
+  v.reserve(n);
+  advise_huge_pages(v.data(), n * sizeof(T));
+  v.resize(n, fill);
+  return v;
+}
+
+template <typename T>
+Grid<T> grid_of(const GridGeometry& geometry, T fill) {
+  Grid<T> grid;
+  grid.geometry = geometry;
+  grid.values = cells(geometry.cell_count(), fill);
+  return grid;
+}
 
 /// Runs body(begin, end) over [0, n) in `tasks` contiguous chunks on `threads` workers.
 template <typename Body>
@@ -132,7 +168,7 @@ void fill_empty(DistanceTransformResult& result, bool nearest) {
             sentinel);
   std::fill(result.distance.values.begin(), result.distance.values.end(),
             std::sqrt(static_cast<double>(sentinel)));
-  if (nearest) result.nearest = Grid<std::int64_t>(g, -1);
+  if (nearest) result.nearest = grid_of<std::int64_t>(g, -1);
 }
 
 std::size_t count_features(const std::vector<std::uint8_t>& values) {
@@ -159,13 +195,13 @@ DistanceTransformResult distance_transform(const BinaryGrid& features,
   DistanceTransformResult result;
   result.feature_count = count_features(features.values);
   result.has_features = result.feature_count > 0;
-  result.squared_distance = Grid<std::int64_t>(geo);
-  result.distance = Grid<double>(geo);
+  result.squared_distance = grid_of<std::int64_t>(geo, 0);
+  result.distance = grid_of<double>(geo, 0.0);
   if (!result.has_features) {
     fill_empty(result, options.nearest);
   } else {
-    std::vector<std::int32_t> g(rows * cols), near;
-    if (options.nearest) near.resize(rows * cols);
+    std::vector<std::int32_t> g = cells<std::int32_t>(rows * cols, 0), near;
+    if (options.nearest) near = cells<std::int32_t>(rows * cols, 0);
     const std::uint8_t* f = features.values.data();
     for_chunks(cols, kColumnBlock, threads, [&](std::size_t c0, std::size_t c1) {
       if (options.nearest)
@@ -173,7 +209,7 @@ DistanceTransformResult distance_transform(const BinaryGrid& features,
       else
         column_pass(f, g.data(), rows, cols, c0, c1);
     });
-    if (options.nearest) result.nearest = Grid<std::int64_t>(geo);
+    if (options.nearest) result.nearest = grid_of<std::int64_t>(geo, 0);
     const std::size_t row_chunk = std::max<std::size_t>(1, rows / (8 * threads));
     for_chunks(rows, row_chunk, threads, [&](std::size_t r0, std::size_t r1) {
       RowScratch scratch(cols);

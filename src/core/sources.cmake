@@ -8,6 +8,7 @@ target_sources(isense PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/csv.cpp
   ${CMAKE_CURRENT_LIST_DIR}/kdtree.cpp
   ${CMAKE_CURRENT_LIST_DIR}/error_criterion.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/data_dir.cpp
 )
 # Distance transform, grids, rasterization (own list).
 include(${CMAKE_CURRENT_LIST_DIR}/sources_grid.cmake)

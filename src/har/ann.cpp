@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "har/learn_common.hpp"
-#include "har/learn_io.hpp"
+#include "har/model_io.hpp"
 
 namespace isense::har {
 namespace {
@@ -34,6 +34,7 @@ inline void update_layer(double* w, const double* in, const double* delta, doubl
 }
 
 constexpr int kFormatVersion = 1;
+using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 }  // namespace
 
@@ -157,38 +158,29 @@ Eigen::VectorXi Ann::predict(const Eigen::MatrixXd& X) const {
 
 void Ann::save(std::ostream& out) const {
   check_fitted("save");
-  detail::TokenWriter w(out);
-  w.word("isense-ann").integer(kFormatVersion).newline();
-  w.word("layers").integer(inputs_).integer(hidden_).integer(classes_).newline();
-  w.word("hidden").reals(w_hidden_.data(), w_hidden_.size()).newline();
-  w.word("output").reals(w_output_.data(), w_output_.size()).newline();
-  w.word("end").newline();
-  if (!out) throw std::runtime_error("ann.save: write failed");
+  detail::ModelWriter w(out, "ann", kFormatVersion);
+  w.count("inputs", inputs_);
+  w.count("hidden", hidden_);
+  w.count("classes", classes_);
+  w.matrix("hidden_weights", Eigen::Map<const RowMajor>(w_hidden_.data(), hidden_, inputs_ + 1));
+  w.matrix("output_weights", Eigen::Map<const RowMajor>(w_output_.data(), classes_, hidden_ + 1));
+  w.finish();
 }
 
 void Ann::load(std::istream& in) {
-  detail::TokenReader r(in, "ann model");
-  r.expect("isense-ann");
-  r.integer("version", kFormatVersion, kFormatVersion);
-  r.expect("layers");
-  const int d = static_cast<int>(r.integer("inputs", 1, 1 << 24));
-  const int h = static_cast<int>(r.integer("hidden", 1, 1 << 16));
-  const int c = static_cast<int>(r.integer("classes", 1, 1 << 16));
-  std::vector<double> w1(static_cast<std::size_t>(h) * (d + 1));
-  std::vector<double> w2(static_cast<std::size_t>(c) * (h + 1));
-  r.expect("hidden");
-  r.reals("hidden weights", w1.data(), w1.size());
-  r.expect("output");
-  r.reals("output weights", w2.data(), w2.size());
-  r.expect("end");
-  for (const auto* v : {&w1, &w2})
-    for (const double x : *v)
-      if (!std::isfinite(x)) r.fail("weights", "non-finite weight");
+  detail::ModelReader r(in, "ann", kFormatVersion);
+  const int d = static_cast<int>(r.count("inputs", 1, 1 << 24));
+  const int h = static_cast<int>(r.count("hidden", 1, 1 << 16));
+  const int c = static_cast<int>(r.count("classes", 1, 1 << 16));
+  const RowMajor w1 = r.matrix("hidden_weights", h, d + 1);
+  const RowMajor w2 = r.matrix("output_weights", c, h + 1);
+  r.finish();
+  if (!w1.allFinite() || !w2.allFinite()) r.fail("non-finite weight");
   inputs_ = d;
   hidden_ = h;
   classes_ = c;
-  w_hidden_ = std::move(w1);
-  w_output_ = std::move(w2);
+  w_hidden_.assign(w1.data(), w1.data() + w1.size());
+  w_output_.assign(w2.data(), w2.data() + w2.size());
   summary_ = {};
 }
 

@@ -125,6 +125,7 @@ EvaluationResult evaluate(const Eigen::MatrixXd& raw, const Eigen::VectorXi& lab
   res.num_classes = num_classes;
   res.confusion = Eigen::MatrixXi::Zero(num_classes, num_classes);
   res.unclassified = Eigen::VectorXi::Zero(num_classes);
+  res.confusion_first = Eigen::MatrixXi::Zero(num_classes, num_classes);
   std::vector<long> correct(reps.size(), 0), total(reps.size(), 0);
   double train_s = 0, pipe_s = 0, predict_s = 0;
   long predicted_vectors = 0;
@@ -139,7 +140,10 @@ EvaluationResult evaluate(const Eigen::MatrixXd& raw, const Eigen::VectorXi& lab
       const int truth = labels(fold.test[i]);
       const int pred = out.predicted(static_cast<Eigen::Index>(i));
       if (pred < 0) ++res.unclassified(truth);
-      else res.confusion(truth, pred) += 1;
+      else {
+        res.confusion(truth, pred) += 1;
+        if (r == 0) res.confusion_first(truth, pred) += 1;
+      }
       fold_correct += pred == truth;
     }
     correct[static_cast<std::size_t>(r)] += fold_correct;

@@ -127,10 +127,10 @@ std::vector<Subset> removals(const Subset& s, int skip, std::vector<int>& remove
   return out;
 }
 
-/// Greedy step adding (or removing) the best feature; returns the feature.
-int greedy_step(Search& search, Subset& s, bool add, int skip_sorted_hint) {
+/// Greedy step adding (forward: appended) or removing the best feature; returns the feature.
+int greedy_step(Search& search, Subset& s, bool add) {
   std::vector<int> moved;
-  const auto cands = add ? additions(s, search.d(), -1, skip_sorted_hint != 0, moved) : removals(s, -1, moved);
+  const auto cands = add ? additions(s, search.d(), -1, false, moved) : removals(s, -1, moved);
   const auto [i, acc] = search.best_of(cands);
   s = cands[i];
   search.step(s, moved[i], add, acc);
@@ -170,14 +170,14 @@ SelectionResult select_features(int num_features, const SubsetEvaluator& evaluat
   Subset s;
   if (options.direction == SelectionDirection::kForward) {
     do {
-      const int f = greedy_step(search, s, true, 0);
+      const int f = greedy_step(search, s, true);
       if (options.floating) conditional_steps(search, s, true, f, false);
     } while (s.size() < target && !search.over_limit());
   } else {
     for (int f = 0; f < num_features; ++f) s.push_back(f);
     search.record(s, search.evaluate_one(s));
     while (s.size() > target && !search.over_limit()) {
-      const int f = greedy_step(search, s, false, 0);
+      const int f = greedy_step(search, s, false);
       if (options.floating) conditional_steps(search, s, false, f, true);
     }
   }
@@ -187,6 +187,98 @@ SelectionResult select_features(int num_features, const SubsetEvaluator& evaluat
   r.accuracy = r.best_accuracy[target];
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
+}
+
+namespace {
+
+/// Data of an evaluator, shared by its copies (std::function copies the lambda).
+struct EvalData {
+  Eigen::MatrixXd X, X_val;
+  Eigen::VectorXi y, y_val;
+  int num_classes = 0;
+  std::shared_ptr<const Classifier> prototype;
+  std::vector<std::vector<int>> train_rows, test_rows;  ///< cross-validation folds
+};
+
+void check_subset(const std::vector<int>& f, Eigen::Index d) {
+  if (f.empty()) throw std::invalid_argument("feature subset is empty");
+  for (const int j : f)
+    if (j < 0 || j >= d)
+      throw std::invalid_argument("feature index " + std::to_string(j) + " outside [0, " +
+                                  std::to_string(d) + ")");
+}
+
+/// Number of rows of (X_test, y_test) that a clone fitted on (X_train, y_train) gets right.
+long long correct(const EvalData& e, const Eigen::MatrixXd& X_train, const Eigen::VectorXi& y_train,
+                  const Eigen::MatrixXd& X_test, const Eigen::VectorXi& y_test) {
+  auto model = e.prototype->clone_unfitted();
+  model->fit(X_train, y_train, e.num_classes);
+  const Eigen::VectorXi p = model->predict(X_test);
+  return (p.array() == y_test.array()).count();
+}
+
+}  // namespace
+
+SubsetEvaluator cross_validation_evaluator(const Eigen::MatrixXd& X, const Eigen::VectorXi& y,
+                                           int num_classes, const Classifier& prototype,
+                                           int folds, unsigned long long seed) {
+  detail::check_training_set(X, y, num_classes, "cross_validation_evaluator");
+  if (folds < 2 || folds > X.rows())
+    throw core::OptionError("folds", "must lie in [2, " + std::to_string(X.rows()) + "]");
+  auto e = std::make_shared<EvalData>();
+  e->X = X;
+  e->y = y;
+  e->num_classes = num_classes;
+  e->prototype = prototype.clone_unfitted();
+  std::vector<int> perm(static_cast<std::size_t>(X.rows()));
+  for (std::size_t i = 0; i < perm.size(); ++i) perm[i] = static_cast<int>(i);
+  detail::Rng(seed).shuffle(perm);
+  e->train_rows.resize(static_cast<std::size_t>(folds));
+  e->test_rows.resize(static_cast<std::size_t>(folds));
+  for (std::size_t i = 0; i < perm.size(); ++i)
+    for (std::size_t k = 0; k < static_cast<std::size_t>(folds); ++k)
+      (i % static_cast<std::size_t>(folds) == k ? e->test_rows : e->train_rows)[k].push_back(perm[i]);
+  for (auto& rows : e->train_rows) std::sort(rows.begin(), rows.end());
+  for (auto& rows : e->test_rows) std::sort(rows.begin(), rows.end());
+  return [e](const std::vector<int>& f) {
+    check_subset(f, e->X.cols());
+    long long n = 0;
+    for (std::size_t k = 0; k < e->train_rows.size(); ++k) {
+      const auto& tr = e->train_rows[k];
+      const auto& te = e->test_rows[k];
+      n += correct(*e, e->X(tr, f), e->y(tr), e->X(te, f), e->y(te));
+    }
+    return static_cast<double>(n) / static_cast<double>(e->X.rows());
+  };
+}
+
+SubsetEvaluator holdout_evaluator(const Eigen::MatrixXd& X_train, const Eigen::VectorXi& y_train,
+                                  const Eigen::MatrixXd& X_val, const Eigen::VectorXi& y_val,
+                                  int num_classes, const Classifier& prototype) {
+  detail::check_training_set(X_train, y_train, num_classes, "holdout_evaluator (training set)");
+  detail::check_training_set(X_val, y_val, num_classes, "holdout_evaluator (validation set)");
+  if (X_val.cols() != X_train.cols())
+    throw std::invalid_argument("holdout_evaluator: training and validation sets differ in columns");
+  auto e = std::make_shared<EvalData>();
+  e->X = X_train;
+  e->y = y_train;
+  e->X_val = X_val;
+  e->y_val = y_val;
+  e->num_classes = num_classes;
+  e->prototype = prototype.clone_unfitted();
+  return [e](const std::vector<int>& f) {
+    check_subset(f, e->X.cols());
+    const long long n = correct(*e, e->X(Eigen::all, f), e->y, e->X_val(Eigen::all, f), e->y_val);
+    return static_cast<double>(n) / static_cast<double>(e->X_val.rows());
+  };
+}
+
+SelectionResult select_features(const Eigen::MatrixXd& X, const Eigen::VectorXi& y,
+                                int num_classes, const Classifier& prototype,
+                                const SelectionOptions& options) {
+  options.Validate();
+  const auto evaluate = cross_validation_evaluator(X, y, num_classes, prototype, options.folds, options.seed);
+  return select_features(static_cast<int>(X.cols()), evaluate, options);
 }
 
 }  // namespace isense::har

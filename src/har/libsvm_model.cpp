@@ -1,11 +1,15 @@
 #include "har/libsvm_model.hpp"
 
-#include <cmath>
+#include <Eigen/Core>
 #include <string>
 
-#include "har/learn_io.hpp"
+#include "har/model_io.hpp"
 
 namespace isense::har::detail {
+namespace {
+constexpr int kFormatVersion = 1;
+using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+}  // namespace
 
 LibsvmModel::LibsvmModel(const svm_model& m)
     : param_(m.param), nr_class_(m.nr_class), l_(m.l) {
@@ -43,78 +47,56 @@ void LibsvmModel::bind() {
   view_.free_sv = 0;
 }
 
-void LibsvmModel::write(TokenWriter& w) const {
-  w.word("libsvm").word("kernel").integer(param_.kernel_type).word("gamma").real(param_.gamma);
-  w.word("degree").integer(param_.degree).word("coef0").real(param_.coef0).newline();
-  w.word("classes").integer(nr_class_).word("sv").integer(l_).newline();
-  w.word("label");
-  for (const int v : label_) w.integer(v);
-  w.word("nsv");
-  for (const int v : nsv_) w.integer(v);
-  w.newline().word("rho").reals(rho_.data(), rho_.size()).newline();
-  w.word("coef").reals(coef_.data(), coef_.size()).newline();
-  for (int i = 0; i < l_; ++i) {
-    const svm_node* p = nodes_.data() + start_[static_cast<std::size_t>(i)];
-    std::size_t n = 0;
-    while (p[n].index != -1) ++n;
-    w.word("x").integer(static_cast<long long>(n));
-    for (std::size_t j = 0; j < n; ++j) w.integer(p[j].index).real(p[j].value);
-    w.newline();
-  }
+void LibsvmModel::write(std::ostream& out, int dimension) const {
+  ModelWriter w(out, "libsvm", kFormatVersion);
+  w.count("kernel_type", param_.kernel_type);
+  w.count("degree", param_.degree);
+  w.matrix("kernel", (Eigen::MatrixXd(1, 2) << param_.gamma, param_.coef0).finished());
+  w.count("classes", nr_class_);
+  w.count("sv", l_);
+  w.count("dimension", dimension);
+  w.ints("label", Eigen::Map<const Eigen::VectorXi>(label_.data(), nr_class_));
+  w.ints("nsv", Eigen::Map<const Eigen::VectorXi>(nsv_.data(), nr_class_));
+  w.matrix("rho", Eigen::Map<const Eigen::RowVectorXd>(rho_.data(), static_cast<Eigen::Index>(rho_.size())));
+  w.matrix("coef", Eigen::Map<const RowMajor>(coef_.data(), nr_class_ - 1, l_));
+  RowMajor sv = RowMajor::Zero(l_, dimension);
+  for (int i = 0; i < l_; ++i)
+    for (const svm_node* p = sv_ptr_[static_cast<std::size_t>(i)]; p->index != -1; ++p) sv(i, p->index - 1) = p->value;
+  w.matrix("sv", sv);
+  w.finish();
 }
 
-void LibsvmModel::read(TokenReader& r, int label_lo, int label_hi, int max_index) {
+void LibsvmModel::read(std::istream& in, int label_lo, int label_hi, int dimension) {
+  ModelReader r(in, "libsvm", kFormatVersion);
   LibsvmModel m;
   m.param_.svm_type = C_SVC;
-  r.expect("libsvm");
-  r.expect("kernel");
-  m.param_.kernel_type = static_cast<int>(r.integer("kernel", LINEAR, SIGMOID));
-  r.expect("gamma");
-  m.param_.gamma = r.real("gamma");
-  r.expect("degree");
-  m.param_.degree = static_cast<int>(r.integer("degree", 0, 1 << 20));
-  r.expect("coef0");
-  m.param_.coef0 = r.real("coef0");
-  if (!std::isfinite(m.param_.gamma) || !std::isfinite(m.param_.coef0)) r.fail("gamma", "non-finite kernel parameter");
-  r.expect("classes");
-  m.nr_class_ = static_cast<int>(r.integer("classes", 2, label_hi - label_lo + 1));
-  r.expect("sv");
-  m.l_ = static_cast<int>(r.integer("sv", 0, 1 << 30));
-  r.expect("label");
-  for (int k = 0; k < m.nr_class_; ++k) {
-    const int v = static_cast<int>(r.integer("label", label_lo, label_hi));
-    for (const int u : m.label_)
-      if (u == v) r.fail("label", "label " + std::to_string(v) + " repeated");
-    m.label_.push_back(v);
-  }
-  r.expect("nsv");
-  long long total = 0;
-  for (int k = 0; k < m.nr_class_; ++k) {
-    m.nsv_.push_back(static_cast<int>(r.integer("nsv", 0, m.l_)));
-    total += m.nsv_.back();
-  }
-  if (total != m.l_) r.fail("nsv", "support-vector counts do not add up to " + std::to_string(m.l_));
-  r.expect("rho");
-  m.rho_.resize(static_cast<std::size_t>(m.nr_class_) * (m.nr_class_ - 1) / 2);
-  r.reals("rho", m.rho_.data(), m.rho_.size());
-  r.expect("coef");
-  m.coef_.resize(static_cast<std::size_t>(m.nr_class_ - 1) * static_cast<std::size_t>(m.l_));
-  r.reals("coef", m.coef_.data(), m.coef_.size());
-  for (const auto* v : {&m.rho_, &m.coef_})
-    for (const double x : *v)
-      if (!std::isfinite(x)) r.fail("coef", "non-finite value");
+  m.param_.kernel_type = static_cast<int>(r.count("kernel_type", LINEAR, SIGMOID));
+  m.param_.degree = static_cast<int>(r.count("degree", 0, 1 << 20));
+  const Eigen::MatrixXd kernel = r.matrix("kernel", 1, 2);
+  m.param_.gamma = kernel(0, 0);
+  m.param_.coef0 = kernel(0, 1);
+  m.nr_class_ = static_cast<int>(r.count("classes", 2, label_hi - label_lo + 1));
+  m.l_ = static_cast<int>(r.count("sv", 1, 1 << 30));
+  r.count("dimension", dimension, dimension);
+  const Eigen::VectorXi label = r.ints("label", m.nr_class_, label_lo, label_hi);
+  const Eigen::VectorXi nsv = r.ints("nsv", m.nr_class_, 0, m.l_);
+  for (int i = 0; i < m.nr_class_; ++i)
+    for (int j = 0; j < i; ++j)
+      if (label[i] == label[j]) r.fail("label " + std::to_string(label[i]) + " repeated");
+  if (nsv.sum() != m.l_) r.fail("support-vector counts do not add up to " + std::to_string(m.l_));
+  const Eigen::MatrixXd rho = r.matrix("rho", 1, m.nr_class_ * (m.nr_class_ - 1) / 2);
+  const RowMajor coef = r.matrix("coef", m.nr_class_ - 1, m.l_);
+  const RowMajor sv = r.matrix("sv", m.l_, dimension);
+  r.finish();
+  if (!kernel.allFinite() || !rho.allFinite() || !coef.allFinite() || !sv.allFinite())
+    r.fail("non-finite value");
+  m.label_.assign(label.data(), label.data() + label.size());
+  m.nsv_.assign(nsv.data(), nsv.data() + nsv.size());
+  m.rho_.assign(rho.data(), rho.data() + rho.size());
+  m.coef_.assign(coef.data(), coef.data() + coef.size());
   for (int i = 0; i < m.l_; ++i) {
-    r.expect("x");
-    const auto n = r.integer("sv length", 0, max_index);
     m.start_.push_back(m.nodes_.size());
-    int last = 0;
-    for (long long j = 0; j < n; ++j) {
-      const int index = static_cast<int>(r.integer("sv index", last + 1, max_index));
-      const double value = r.real("sv value");
-      if (!std::isfinite(value)) r.fail("sv value", "non-finite value");
-      m.nodes_.push_back({index, value});
-      last = index;
-    }
+    for (int j = 0; j < dimension; ++j) m.nodes_.push_back({j + 1, sv(i, j)});
     m.nodes_.push_back({-1, 0.0});
   }
   m.bind();

@@ -6,12 +6,10 @@
 #include <libsvm/svm.h>
 
 #include <cstddef>
+#include <iosfwd>
 #include <vector>
 
 namespace isense::har::detail {
-
-class TokenReader;
-class TokenWriter;
 
 class LibsvmModel {
  public:
@@ -30,10 +28,12 @@ class LibsvmModel {
   int num_sv() const { return l_; }
   const std::vector<int>& labels() const { return label_; }
 
-  /// Writes/reads all fields exactly. read() checks the structure: labels must lie in
-  /// [label_lo, label_hi], node indices in [1, max_index] and increasing, values finite.
-  void write(TokenWriter& w) const;
-  void read(TokenReader& r, int label_lo, int label_hi, int max_index);
+  /// Writes/reads all fields exactly as a "libsvm" record of model_io.hpp, support vectors
+  /// as a dense l × dimension matrix (our SVs always hold every index 1..dimension).
+  /// read() throws core::InputError unless labels are distinct and in [label_lo, label_hi],
+  /// the counts agree and every value is finite.
+  void write(std::ostream& out, int dimension) const;
+  void read(std::istream& in, int label_lo, int label_hi, int dimension);
 
  private:
   void bind();

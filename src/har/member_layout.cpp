@@ -90,16 +90,4 @@ std::optional<SegmentKey> classify_member(std::string_view path, const std::stri
   throw core::InputError(display_name, 0, "", std::string("unexpected member name; ") + kExpected);
 }
 
-bool is_subject_archive_name(std::string_view name, int* subject) {
-  for (std::string_view ext : {".tar.xz", ".tar", ".zip"}) {
-    if (!ends_with(name, ext)) continue;
-    const int k = prefixed_number(name.substr(0, name.size() - ext.size()), 'p', 1);
-    if (k >= 1 && k <= kNumSubjects) {
-      if (subject) *subject = k - 1;
-      return true;
-    }
-  }
-  return false;
-}
-
 }  // namespace isense::har::detail

@@ -26,8 +26,4 @@ std::string member_name(const SegmentKey& key);
 std::optional<SegmentKey> classify_member(std::string_view relative_path,
                                           const std::string& display_name);
 
-/// True when `name` (one path component) is a per-subject archive pK.tar.xz / pK.tar /
-/// pK.zip with K in 1..8; sets *subject (0-based).
-bool is_subject_archive_name(std::string_view name, int* subject);
-
 }  // namespace isense::har::detail

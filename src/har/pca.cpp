@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "har/learn_io.hpp"
+#include "har/model_io.hpp"
 
 namespace isense::har {
 namespace {
@@ -72,39 +72,24 @@ Eigen::MatrixXd Pca::transform(const Eigen::MatrixXd& X) const {
 
 void Pca::save(std::ostream& out) const {
   if (components.size() == 0) throw std::logic_error("pca.save: not fitted");
-  detail::TokenWriter w(out);
-  w.word("isense-pca").integer(kFormatVersion).newline();
-  w.word("shape").integer(components.rows()).integer(components.cols()).newline();
-  w.word("mean").reals(mean.data(), static_cast<std::size_t>(mean.size())).newline();
-  w.word("variance")
-      .reals(explained_variance.data(), static_cast<std::size_t>(explained_variance.size()))
-      .newline();
-  w.word("components");  // column-major: one component after the other
-  for (Eigen::Index k = 0; k < components.cols(); ++k)
-    w.newline().reals(components.col(k).data(), static_cast<std::size_t>(components.rows()));
-  w.newline().word("end").newline();
-  if (!out) throw std::runtime_error("pca.save: write failed");
+  detail::ModelWriter w(out, "pca", kFormatVersion);
+  w.count("dimension", components.rows());
+  w.count("components", components.cols());
+  w.matrix("mean", mean);
+  w.matrix("variance", explained_variance.transpose());
+  w.matrix("components", components);
+  w.finish();
 }
 
 void Pca::load(std::istream& in) {
-  detail::TokenReader r(in, "pca model");
-  r.expect("isense-pca");
-  r.integer("version", kFormatVersion, kFormatVersion);
-  r.expect("shape");
-  const auto d = static_cast<Eigen::Index>(r.integer("dimension", 1, 1 << 20));
-  const auto k = static_cast<Eigen::Index>(r.integer("components", 1, d));
-  Eigen::RowVectorXd mu(d);
-  Eigen::VectorXd var(k);
-  Eigen::MatrixXd comp(d, k);
-  r.expect("mean");
-  r.reals("mean", mu.data(), static_cast<std::size_t>(d));
-  r.expect("variance");
-  r.reals("variance", var.data(), static_cast<std::size_t>(k));
-  r.expect("components");
-  r.reals("components", comp.data(), static_cast<std::size_t>(d * k));
-  r.expect("end");
-  if (!mu.allFinite() || !var.allFinite() || !comp.allFinite())
-    r.fail("values", "non-finite entry");
+  detail::ModelReader r(in, "pca", kFormatVersion);
+  const auto d = static_cast<Eigen::Index>(r.count("dimension", 1, 1 << 20));
+  const auto k = static_cast<Eigen::Index>(r.count("components", 1, d));
+  Eigen::RowVectorXd mu = r.matrix("mean", 1, d);
+  Eigen::VectorXd var = r.matrix("variance", 1, k).transpose();
+  Eigen::MatrixXd comp = r.matrix("components", d, k);
+  r.finish();
+  if (!mu.allFinite() || !var.allFinite() || !comp.allFinite()) r.fail("non-finite entry");
   mean = std::move(mu);
   explained_variance = std::move(var);
   components = std::move(comp);

@@ -7,7 +7,7 @@
 
 #include "isense/core/error.hpp"
 #include "isense/har/feature_selection.hpp"
-#include "isense/har/model_io.hpp"
+#include "model_io.hpp"
 
 namespace isense::har {
 
@@ -61,16 +61,18 @@ void FeaturePipeline::fit(const Eigen::MatrixXd& raw, const Eigen::VectorXi& lab
   } else if (spec.kind == ReduceSpec::Kind::Sffs || spec.kind == ReduceSpec::Kind::Sbfs) {
     if (!prototype || labels.size() != raw.rows())
       throw std::invalid_argument("FeaturePipeline: feature selection needs labels and a classifier");
+    if (spec.dim > raw.cols()) throw std::invalid_argument("selection size exceeds the feature count");
     SelectionOptions sel;
-    sel.max_features = spec.dim;
+    sel.direction = spec.kind == ReduceSpec::Kind::Sffs ? SelectionDirection::kForward : SelectionDirection::kBackward;
+    sel.target_size = spec.dim;
     sel.folds = options_.selection_folds;
     sel.seed = options_.seed;
     sel.threads = options_.threads;
-    const SelectionResult r = spec.kind == ReduceSpec::Kind::Sffs
-                                  ? sequential_forward_selection(normalized, labels, num_classes, *prototype, sel)
-                                  : sequential_backward_selection(normalized, labels, num_classes, *prototype, sel);
+    const auto evaluator =
+        cross_validation_evaluator(normalized, labels, num_classes, *prototype, options_.selection_folds, options_.seed);
+    const SelectionResult r = select_features(static_cast<int>(raw.cols()), evaluator, sel);
     selected_ = r.selected;
-    selection_accuracy_ = r.accuracy;
+    for (const auto& step : r.steps) selection_accuracy_.push_back(step.accuracy);
   }
   if (options_.rescale_reduced && spec.kind != ReduceSpec::Kind::None) output_scaler_.fit(reduce(normalized));
 }
@@ -96,6 +98,58 @@ Eigen::MatrixXd FeaturePipeline::transform(const Eigen::MatrixXd& raw) const {
   if (options_.rescale_reduced && options_.reduce.kind != ReduceSpec::Kind::None)
     reduced = output_scaler_.transform(reduced);
   return reduced;
+}
+
+namespace {
+constexpr int kPipelineVersion = 1;
+}
+
+void FeaturePipeline::save(std::ostream& out) const {
+  detail::ModelWriter w(out, "feature-pipeline", kPipelineVersion);
+  w.count("kind", static_cast<long long>(options_.reduce.kind));
+  w.count("dim", options_.reduce.dim);
+  w.count("rescale", options_.rescale_reduced ? 1 : 0);
+  w.count("input-dim", input_scaler_.min.size());
+  w.matrix("input-min", input_scaler_.min);
+  w.matrix("input-range", input_scaler_.range);
+  if (options_.reduce.kind == ReduceSpec::Kind::Pca) pca_.save(out);
+  if (options_.reduce.kind == ReduceSpec::Kind::Sffs || options_.reduce.kind == ReduceSpec::Kind::Sbfs) {
+    w.count("selected", static_cast<long long>(selected_.size()));
+    w.ints("columns", Eigen::Map<const Eigen::VectorXi>(selected_.data(), static_cast<Eigen::Index>(selected_.size())));
+  }
+  if (options_.rescale_reduced && options_.reduce.kind != ReduceSpec::Kind::None) {
+    w.count("output-dim", output_scaler_.min.size());
+    w.matrix("output-min", output_scaler_.min);
+    w.matrix("output-range", output_scaler_.range);
+  }
+  w.finish();
+}
+
+void FeaturePipeline::load(std::istream& in) {
+  detail::ModelReader r(in, "feature-pipeline", kPipelineVersion);
+  options_.reduce.kind = static_cast<ReduceSpec::Kind>(r.count("kind", 0, 3));
+  options_.reduce.dim = static_cast<int>(r.count("dim", 0, 1 << 20));
+  options_.rescale_reduced = r.count("rescale", 0, 1) == 1;
+  const auto d_in = r.count("input-dim", 1, 1 << 20);
+  input_scaler_.min = r.matrix("input-min", 1, d_in).row(0);
+  input_scaler_.range = r.matrix("input-range", 1, d_in).row(0);
+  selected_.clear();
+  if (options_.reduce.kind == ReduceSpec::Kind::Pca) {
+    pca_.load(in);
+    if (pca_.mean.size() != input_scaler_.min.size()) r.fail("PCA input dimension differs from the scaler's");
+  }
+  if (options_.reduce.kind == ReduceSpec::Kind::Sffs || options_.reduce.kind == ReduceSpec::Kind::Sbfs) {
+    const auto n = r.count("selected", 1, input_scaler_.min.size());
+    const Eigen::VectorXi cols = r.ints("columns", n, 0, static_cast<int>(input_scaler_.min.size()) - 1);
+    selected_.assign(cols.data(), cols.data() + cols.size());
+  }
+  if (options_.rescale_reduced && options_.reduce.kind != ReduceSpec::Kind::None) {
+    const auto d = r.count("output-dim", 1, 1 << 20);
+    if (d != output_dim()) r.fail("output dimension differs from the reduction's");
+    output_scaler_.min = r.matrix("output-min", 1, d).row(0);
+    output_scaler_.range = r.matrix("output-range", 1, d).row(0);
+  }
+  r.finish();
 }
 
 int FeaturePipeline::output_dim() const {

@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "har/learn_common.hpp"
-#include "har/learn_io.hpp"
+#include "har/model_io.hpp"
 #include "har/libsvm_model.hpp"
 
 namespace isense::har {
@@ -181,64 +181,57 @@ Eigen::VectorXi Svm::predict(const Eigen::MatrixXd& X) const {
 
 void Svm::save(std::ostream& out) const {
   if (!models_) throw std::logic_error("svm: save before fit/load");
-  detail::TokenWriter w(out);
-  w.word("isense-svm").integer(kFormatVersion).newline();
-  w.word(one_vs_one_ ? "ovo" : "ovr").word("classes").integer(classes_);
-  w.word("features").integer(features_).newline();
+  detail::ModelWriter w(out, "svm", kFormatVersion);
+  w.count("one_vs_one", one_vs_one_ ? 1 : 0);
+  w.count("classes", classes_);
+  w.count("features", features_);
   if (one_vs_one_) {
-    models_->multi.write(w);
+    models_->multi.write(out, features_);
   } else {
-    for (std::size_t k = 0; k < static_cast<std::size_t>(classes_); ++k) {
-      w.word("problem").integer(static_cast<long long>(k)).integer(models_->present[k]);
-      if (!models_->present[k]) {
-        w.newline();
-        continue;
-      }
-      w.real(models_->sign[k]).newline();
-      models_->binary[k].write(w);
+    Eigen::VectorXi present(classes_);
+    Eigen::RowVectorXd sign(classes_);
+    for (int k = 0; k < classes_; ++k) {
+      present[k] = models_->present[static_cast<std::size_t>(k)];
+      sign[k] = models_->sign[static_cast<std::size_t>(k)];
     }
+    w.ints("present", present);
+    w.matrix("sign", sign);
+    for (int k = 0; k < classes_; ++k)
+      if (present[k]) models_->binary[static_cast<std::size_t>(k)].write(out, features_);
   }
-  w.word("end").newline();
-  if (!out) throw std::runtime_error("svm.save: write failed");
+  w.finish();
 }
 
 void Svm::load(std::istream& in) {
-  detail::TokenReader r(in, "svm model");
-  r.expect("isense-svm");
-  r.integer("version", kFormatVersion, kFormatVersion);
-  const std::string mode = r.word("mode");
-  if (mode != "ovr" && mode != "ovo") r.fail("mode", "expected 'ovr' or 'ovo', found '" + mode + "'");
-  r.expect("classes");
-  const int c = static_cast<int>(r.integer("classes", 2, 1 << 16));
-  r.expect("features");
-  const int d = static_cast<int>(r.integer("features", 1, 1 << 24));
+  detail::ModelReader r(in, "svm", kFormatVersion);
+  const bool ovo = r.count("one_vs_one", 0, 1) == 1;
+  const int c = static_cast<int>(r.count("classes", 2, 1 << 16));
+  const int d = static_cast<int>(r.count("features", 1, 1 << 24));
   auto models = std::make_unique<Models>();
-  if (mode == "ovo") {
-    models->multi.read(r, 0, c - 1, d);
+  if (ovo) {
+    models->multi.read(in, 0, c - 1, d);
   } else {
+    const Eigen::VectorXi present = r.ints("present", c, 0, 1);
+    const Eigen::MatrixXd sign = r.matrix("sign", 1, c);
     models->binary.resize(static_cast<std::size_t>(c));
-    models->sign.assign(static_cast<std::size_t>(c), 1.0);
-    models->present.assign(static_cast<std::size_t>(c), 0);
     for (int k = 0; k < c; ++k) {
-      r.expect("problem");
-      r.integer("problem", k, k);
       const auto kk = static_cast<std::size_t>(k);
-      models->present[kk] = static_cast<char>(r.integer("present", 0, 1));
-      if (!models->present[kk]) continue;
-      models->sign[kk] = r.real("sign");
-      if (models->sign[kk] != 1.0 && models->sign[kk] != -1.0) r.fail("sign", "must be 1 or -1");
-      models->binary[kk].read(r, -1, 1, d);
+      models->present.push_back(static_cast<char>(present[k]));
+      models->sign.push_back(sign(0, k));
+      if (sign(0, k) != 1.0 && sign(0, k) != -1.0) r.fail("sign must be 1 or -1");
+      if (!present[k]) continue;
+      models->binary[kk].read(in, -1, 1, d);
       const auto& lab = models->binary[kk].labels();
-      if (lab.size() != 2 || lab[0] * lab[1] != -1) r.fail("label", "a binary problem needs labels 1 and -1");
+      if (lab.size() != 2 || lab[0] * lab[1] != -1) r.fail("a binary problem needs labels 1 and -1");
     }
   }
-  r.expect("end");
+  r.finish();
   classes_ = c;
   features_ = d;
-  one_vs_one_ = mode == "ovo";
+  one_vs_one_ = ovo;
   models_ = std::move(models);
   summary_ = {};
-  summary_.one_vs_one = one_vs_one_;
+  summary_.one_vs_one = ovo;
 }
 
 }  // namespace isense::har

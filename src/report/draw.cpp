@@ -128,6 +128,8 @@ AxisRange padded(double lo, double hi, double fraction) {
   return {lo - pad, hi + pad};
 }
 
+void scale_text(plstream& pls, double factor) { pls.schr(0.0, kTextScale * g_scale * factor); }
+
 double text_height_mm(plstream& pls) {
   PLFLT def = 0.0, height = 0.0;
   pls.gchr(def, height);
@@ -137,6 +139,8 @@ double text_height_mm(plstream& pls) {
 double text_width_mm(plstream& pls, std::string_view text) {
   std::size_t glyphs = 0;
   for (unsigned char ch : text) glyphs += (ch & 0xC0) != 0x80;  // UTF-8 lead bytes
+  // An average DejaVu Sans letter, as cairo sizes it against PLplot's character height;
+  // digits and '%' are wider (about 1.35 ×).
   return 0.62 * text_height_mm(pls) * static_cast<double>(glyphs);
 }
 
@@ -274,7 +278,7 @@ void draw_color_bar(plstream& pls, AxisRange range, const std::string& label) {
   std::array<PLFLT, 4> ys{range.min, range.min, range.max, range.max};
   pls.gradient(4, xs.data(), ys.data(), 90.0);
   use_black(pls);
-  pls.box("bc", 0.0, 0, "bcmstv", 0.0, 0);
+  pls.box("bc", 0.0, 0, "bcmtvi", 0.0, 0);  // outward ticks keep the colours clear
   if (!label.empty()) pls.mtex("r", 6.0, 0.5, 0.5, plain_text(label).c_str());
   pls.vpor(x0, x1, y0, y1);
   pls.wind(wx0, wx1, wy0, wy1);

@@ -79,7 +79,10 @@ void draw_color_bar(plstream& pls, AxisRange range, const std::string& label);
 /// Fraction of the page width draw_color_bar needs to the right of the axes.
 constexpr double kColorBarReserve = 0.16;
 
-/// Height of one text line in the current window's y units and in mm.
+/// Text height as factor × the page's normal text height (1 restores it).
+void scale_text(plstream& pls, double factor);
+
+/// Height of one line of the current text, in mm.
 double text_height_mm(plstream& pls);
 /// Rough width of text in mm (PLplot has no public string-width query).
 double text_width_mm(plstream& pls, std::string_view text);

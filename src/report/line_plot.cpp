@@ -162,8 +162,7 @@ void draw(plstream& pls, const LinePlot& plot) {
 
 void write_line_plot(const std::filesystem::path& path, const LinePlot& plot) {
   validate(plot);
-  detail::render_to_file(path, plot.width_px, plot.height_px,
-                         [&plot](plstream& pls) { draw(pls, plot); });
+  detail::render_to_file(path, plot, [&plot](plstream& pls) { draw(pls, plot); });
 }
 
 }  // namespace isense::report

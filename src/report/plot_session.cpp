@@ -8,6 +8,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -45,7 +47,10 @@ int on_plplot_exit(const char* message) {
                     ((message != nullptr) ? message : "unspecified"));
 }
 
-const char* device_name(Format format) { return format == Format::kSvg ? "svg" : "pngcairo"; }
+// Both formats come from PLplot's cairo driver, so SVG and PNG look alike and images
+// are embedded in SVG as one bitmap (PLplot's own svg driver writes a rectangle per
+// cell, over 100 MB for a 500 × 800 grid).
+const char* device_name(Format format) { return format == Format::kSvg ? "svgcairo" : "pngcairo"; }
 
 // Whether PLplot lists the driver. plinit with an unknown device would prompt on stdin,
 // so this is asked before every first use of a device.
@@ -107,7 +112,7 @@ void end_stream(std::unique_ptr<plstream>& stream, std::FILE* file) {
 }
 
 // The PLplot part of a render; returns what PLplot reported as errors, if anything.
-std::string render_stream(std::FILE* file, Format format, int width, int height,
+std::string render_stream(std::FILE* file, Format format, const Figure& figure,
                           const std::function<void(plstream&)>& draw) {
   g_plplot_messages.clear();
   plsabort(on_plplot_abort);
@@ -119,7 +124,7 @@ std::string render_stream(std::FILE* file, Format format, int width, int height,
     stream->sError(&error_code, error_text.data());
     stream->sdev(device_name(format));
     stream->sfile(file);  // never let PLplot open (or prompt for) a file itself
-    stream->spage(0.0, 0.0, width, height, 0, 0);
+    stream->spage(0.0, 0.0, figure.width_px, figure.height_px, 0, 0);
     stream->scolbg(255, 255, 255);
     stream->init();
     draw(*stream);
@@ -130,6 +135,35 @@ std::string render_stream(std::FILE* file, Format format, int width, int height,
   end_stream(stream, file);
   if (error_code != 0 && g_plplot_messages.empty()) g_plplot_messages = error_text.data();
   return g_plplot_messages;
+}
+
+std::string xml_escaped(const std::string& text) {
+  std::string out;
+  for (char ch : text) {
+    switch (ch) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      default: out += ch;
+    }
+  }
+  return out;
+}
+
+// Cairo draws text as glyph outlines; a <title> element keeps the figure's title
+// readable by programs (and screen readers).
+void add_svg_title(const fs::path& temporary, const fs::path& path, const std::string& title) {
+  if (title.empty()) return;
+  std::ifstream in(temporary, std::ios::binary);
+  std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t root = svg.find("<svg");
+  const std::size_t end = (root == std::string::npos) ? root : svg.find('>', root);
+  if (end == std::string::npos) throw_unwritable(path, "PLplot wrote no <svg> element");
+  svg.insert(end + 1, "\n<title>" + xml_escaped(title) + "</title>");
+  std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+  out << svg;
+  out.close();
+  if (!out) throw_unwritable(path, "cannot add the title");
 }
 
 }  // namespace
@@ -144,7 +178,7 @@ Format format_for(const fs::path& path) {
                               ": the extension must be .svg or .png");
 }
 
-void render_to_file(const fs::path& path, int width, int height,
+void render_to_file(const fs::path& path, const Figure& figure,
                     const std::function<void(plstream&)>& draw) {
   const Format format = format_for(path);
   if (path.filename().empty()) throw std::invalid_argument("path: names no file");
@@ -159,7 +193,7 @@ void render_to_file(const fs::path& path, int width, int height,
   if (file == nullptr) throw_unwritable(path, std::strerror(errno));
   std::string errors;
   try {
-    errors = render_stream(file, format, width, height, draw);
+    errors = render_stream(file, format, figure, draw);
   } catch (const PlplotFatal& fatal) {
     throw std::runtime_error("report: writing " + path.string() + ": " + fatal.what());
   }
@@ -168,6 +202,7 @@ void render_to_file(const fs::path& path, int width, int height,
   }
   std::error_code ec;
   if (fs::file_size(temporary.path, ec) == 0 || ec) throw_unwritable(path, "the output is empty");
+  if (format == Format::kSvg) add_svg_title(temporary.path, path, figure.title);
   fs::rename(temporary.path, path, ec);
   if (ec) throw_unwritable(path, ec.message());
   temporary.keep = true;

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <functional>
 
+#include "isense/report/figure.hpp"
+
 class plstream;
 
 namespace isense::report::detail {
@@ -19,14 +21,15 @@ enum class Format { kSvg, kPng };
 /// std::invalid_argument naming the path otherwise.
 Format format_for(const std::filesystem::path& path);
 
-/// Draws one page with draw() on a new PLplot stream of width × height (pixels for
-/// PNG, points for SVG) and writes it to path atomically: the page goes to
+/// Draws one page with draw() on a new PLplot stream of figure.width_px ×
+/// figure.height_px (pixels for PNG, points for SVG; an SVG also gets figure.title as
+/// its <title>) and writes it to path atomically: the page goes to
 /// "<path>.tmp.<pid>.<n>", PLplot closes that file, then it is renamed to path.
 /// Creates missing parent directories. Errors PLplot reports (plabort, or plexit,
 /// which would otherwise end the process) become std::runtime_error, as does a path
 /// that cannot be written; in every failure the temporary is removed. Exceptions
 /// thrown by draw propagate unchanged.
-void render_to_file(const std::filesystem::path& path, int width, int height,
+void render_to_file(const std::filesystem::path& path, const Figure& figure,
                     const std::function<void(plstream&)>& draw);
 
 }  // namespace isense::report::detail

@@ -1,1 +1,3 @@
 # (filled by its module)
+include(${CMAKE_CURRENT_LIST_DIR}/tests_data.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/tests_learn.cmake)

@@ -34,6 +34,7 @@ struct EvaluationResult {
   std::vector<double> accuracy_per_fold;  ///< percent, repetition-major
   std::vector<int> fold_subject;          ///< L1O: the held-out subject of each fold
   Eigen::MatrixXi confusion;  ///< [true][predicted], summed over repetitions
+  Eigen::MatrixXi confusion_first;  ///< the first repetition's (each vector tested once)
   Eigen::VectorXi unclassified;  ///< per true class, predictions of -1 (ANN)
   double train_seconds_per_fold = 0;     ///< mean classifier training time
   double pipeline_seconds_per_fold = 0;  ///< strict mode: normalization + reduction fit

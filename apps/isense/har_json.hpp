@@ -1,0 +1,11 @@
+#pragma once
+// JSON views of activity-recognition results, shared by the har commands and the demo.
+#include <nlohmann/json.hpp>
+
+#include "isense/har/evaluation.hpp"
+
+namespace isense::cli {
+
+nlohmann::json to_json(const har::EvaluationResult& r);
+
+}  // namespace isense::cli

@@ -1,0 +1,26 @@
+#pragma once
+/// The DTW recursion and its lower bounds, shared by dtw_distance, DTW₁ and DTW₂'s search.
+namespace isense::har::detail {
+
+/// Band half-width actually used: window < 0 or ≥ n−1 means n−1 (no constraint).
+inline int dtw_band(int n, int window) { return window < 0 || window >= n - 1 ? n - 1 : window; }
+
+/// The DP with rows = a, columns = b, band |i − j| ≤ w (0 ≤ w ≤ n−1). Returns +∞ as soon
+/// as min_j D(i, j) + tail[i] > abandon for a row i (tail = nullptr: zeros). tail[i] must
+/// be a lower bound on the cost the path still pays in rows i+1..n−1. `buf` holds
+/// 2(n + 1) doubles. Finite results equal the naive recursion bit for bit.
+double dtw_kernel(const double* a, const double* b, int n, int w, double abandon,
+                  const double* tail, double* buf);
+
+/// LB_Kim (first/last cells, plus the cheapest second/second-to-last step when n ≥ 4):
+/// every warping path contains these cells.
+double lb_kim(const double* a, const double* b, int n, int w);
+
+/// Envelope of s over the band: upper[i] = max s[i−w..i+w], lower[i] = min (O(n)).
+void dtw_envelope(const double* s, int n, int w, double* upper, double* lower);
+
+/// LB_Keogh: Σ_i distance of q[i] to [lower[i], upper[i]], where the envelope is that of
+/// the other sequence; every element of q is matched inside its band.
+double lb_keogh(const double* q, const double* upper, const double* lower, int n);
+
+}  // namespace isense::har::detail
