@@ -1,1 +1,2 @@
-# (filled by its module)
+# har benchmarks; scripts/run-bench.sh lists them with their peers.
+isense_add_bench(har_features_benchmark ${CMAKE_CURRENT_LIST_DIR}/har_features_benchmark.cpp)

@@ -5,6 +5,7 @@ add_executable(isense_cli
   cmd_har.cpp
   har_json.cpp
   cmd_demo.cpp
+  cmd_report.cpp
   cmd_groups.cpp
 )
 set_target_properties(isense_cli PROPERTIES OUTPUT_NAME isense)

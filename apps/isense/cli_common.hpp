@@ -26,6 +26,7 @@ void register_map(CLI::App& root, Context& ctx);
 void register_har(CLI::App& root, Context& ctx);
 void register_demo(CLI::App& root, Context& ctx);
 void register_groups(CLI::App& root, Context& ctx);
+void register_report(CLI::App& root, Context& ctx);
 
 /// Usage error raised by a command after parsing (exit code 2).
 struct UsageError : std::runtime_error {

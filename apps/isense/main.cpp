@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   register_map(app, ctx);
   register_har(app, ctx);
   register_demo(app, ctx);
+  register_report(app, ctx);
   register_groups(app, ctx);
 
   try {

@@ -1,8 +1,11 @@
+// Exact EDT (Meijster, Roerdink & Hesselink 2000) and the bilinear DistanceSampler.
+// Design notes: docs/distance_transform.md.
 #include "isense/core/distance_transform.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -17,17 +20,17 @@
 namespace isense::core {
 namespace {
 
-// Column distance of a column without features. Larger than any real one (rows < 2^30)
-// and small enough that g + 1 cannot overflow.
+// Column distance of a column without features: larger than any real one (rows < 2^30),
+// small enough that g + 1 cannot overflow an int32.
 constexpr std::int32_t kInf = std::int32_t{1} << 30;
-// Columns per task in the column pass: wide enough for contiguous vector loads.
+// Columns per task of the column pass: wide enough for contiguous vector loops.
 constexpr std::size_t kColumnBlock = 256;
 
 /// Asks the kernel to back the 2 MiB-aligned interior of [p, p + bytes) with huge pages.
 /// Large buffers are fresh mmap()s on every call, and first-touch faults on 4 KiB pages
 /// cost more than the transform itself (measured: 250 ms vs 23 ms for the 80 MB of a
-/// 2048² transform on the reference VM). Only a hint: contents are unaffected and a
-/// failure or a non-Linux system just means ordinary pages.
+/// 2048² transform on the reference VM). Only a hint: contents are unaffected, and a
+/// refusal or a non-Linux system just means ordinary pages.
 void advise_huge_pages([[maybe_unused]] void* p, [[maybe_unused]] std::size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
@@ -55,7 +58,7 @@ Grid<T> grid_of(const GridGeometry& geometry, T fill) {
   return grid;
 }
 
-/// Runs body(begin, end) over [0, n) in `tasks` contiguous chunks on `threads` workers.
+/// Runs body(begin, end) over [0, n) in chunks of `chunk` on `threads` workers.
 template <typename Body>
 void for_chunks(std::size_t n, std::size_t chunk, unsigned threads, const Body& body) {
   const std::size_t tasks = (n + chunk - 1) / chunk;
@@ -67,8 +70,9 @@ void for_chunks(std::size_t n, std::size_t chunk, unsigned threads, const Body& 
       tasks, [&](std::size_t t) { body(t * chunk, std::min(n, (t + 1) * chunk)); }, threads);
 }
 
-/// Pass 1, columns [c0, c1): g(r,c) = |r − nearest feature row in column c| (kInf if
-/// none). Sweeps whole rows so every inner loop runs over contiguous memory.
+/// Pass 1 on columns [c0, c1): g(r,c) = |r − row of the nearest feature in column c|, or
+/// kInf. Sweeps whole rows so the inner loops run over contiguous memory and vectorize
+/// (int32: SSE2 has no 64-bit min).
 void column_pass(const std::uint8_t* f, std::int32_t* g, std::size_t rows, std::size_t cols,
                  std::size_t c0, std::size_t c1) {
   for (std::size_t c = c0; c < c1; ++c) g[c] = f[c] ? 0 : kInf;
@@ -85,8 +89,8 @@ void column_pass(const std::uint8_t* f, std::int32_t* g, std::size_t rows, std::
   }
 }
 
-/// Pass 1 when nearest features are wanted: near(r,c) = row of the nearest feature in
-/// column c (−1 if none), and g as above.
+/// Pass 1 when nearest features are wanted: also near(r,c) = row of the nearest feature
+/// in column c (−1 if none).
 void column_pass_nearest(const std::uint8_t* f, std::int32_t* g, std::int32_t* near,
                          std::size_t rows, std::size_t cols, std::size_t c0, std::size_t c1) {
   for (std::size_t c = c0; c < c1; ++c) near[c] = f[c] ? 0 : -1;
@@ -108,17 +112,24 @@ void column_pass_nearest(const std::uint8_t* f, std::int32_t* g, std::int32_t* n
   }
 }
 
-/// Per-worker scratch for the row pass: the stack of parabola sites s, the start t of
-/// each one's interval and its height h = g(s)².
-struct RowScratch {
-  explicit RowScratch(std::size_t n) : s(n), t(n), h(n) {}
-  std::vector<std::int32_t> s, t;
-  std::vector<std::int64_t> h;
+/// Column-pass output: g for every cell and, for nearest, the row of that column feature.
+struct ColumnDistances {
+  std::vector<std::int32_t> g, near;
 };
 
-/// Pass 2 on one row (Meijster, Roerdink & Hesselink 2000): the lower envelope of the
-/// parabolas (x − u)² + g(u)², evaluated at every x. Writes out[x] and, if site is not
-/// null, the column of the minimising parabola. The row must hold a finite g.
+/// Per-worker scratch of the row pass: the stack of envelope sites s, the start t of
+/// each site's interval, its height h = g(s)², and the minimising site of each column.
+struct RowScratch {
+  explicit RowScratch(std::size_t n, bool nearest)
+      : s(n), t(n), h(n), site(nearest ? n : 0) {}
+  std::vector<std::int32_t> s, t;
+  std::vector<std::int64_t> h;
+  std::vector<std::int32_t> site;
+};
+
+/// Pass 2 on one row: the lower envelope of the parabolas (x − u)² + g(u)², evaluated
+/// at every x. Writes out[x] and, if site is not null, the column of the minimiser.
+/// The row must hold a finite g (true whenever the grid has a feature).
 void row_pass(const std::int32_t* g, std::int64_t n, RowScratch& w, std::int64_t* out,
               std::int32_t* site) {
   std::int32_t* s = w.s.data();
@@ -128,8 +139,7 @@ void row_pass(const std::int32_t* g, std::int64_t n, RowScratch& w, std::int64_t
   for (std::int64_t u = 0; u < n; ++u) {
     if (g[u] >= kInf) continue;
     const std::int64_t hu = std::int64_t{g[u]} * g[u];
-    // Pop the sites that u beats at the start of their interval.
-    while (q >= 0) {
+    while (q >= 0) {  // pop the sites u beats at the start of their interval
       const std::int64_t a = t[q] - s[q], b = t[q] - u;
       if (a * a + h[q] <= b * b + hu) break;
       --q;
@@ -161,6 +171,30 @@ void row_pass(const std::int32_t* g, std::int64_t n, RowScratch& w, std::int64_t
   }
 }
 
+/// Pass 2 on rows [r0, r1).
+void rows_pass(const ColumnDistances& column, DistanceTransformResult& result, bool nearest,
+               std::size_t r0, std::size_t r1) {
+  const std::size_t rows = result.squared_distance.rows(), cols = result.squared_distance.cols();
+  const bool fits_int32 = rows * rows + cols * cols < (std::size_t{1} << 31);
+  RowScratch w(cols, nearest);
+  for (std::size_t r = r0; r < r1; ++r) {
+    std::int64_t* sq = result.squared_distance.row_data(r);
+    row_pass(column.g.data() + r * cols, static_cast<std::int64_t>(cols), w, sq,
+             nearest ? w.site.data() : nullptr);
+    double* d = result.distance.row_data(r);
+    if (fits_int32)  // int32 → double vectorizes on SSE2, int64 → double does not
+      for (std::size_t c = 0; c < cols; ++c)
+        d[c] = std::sqrt(static_cast<double>(static_cast<std::int32_t>(sq[c])));
+    else
+      for (std::size_t c = 0; c < cols; ++c) d[c] = std::sqrt(static_cast<double>(sq[c]));
+    if (!nearest) continue;
+    const std::int32_t* near = column.near.data() + r * cols;
+    std::int64_t* nr = result.nearest.row_data(r);
+    for (std::size_t c = 0; c < cols; ++c)
+      nr[c] = std::int64_t{near[w.site[c]]} * static_cast<std::int64_t>(cols) + w.site[c];
+  }
+}
+
 void fill_empty(DistanceTransformResult& result, bool nearest) {
   const GridGeometry& g = result.squared_distance.geometry;
   const auto sentinel = static_cast<std::int64_t>(g.rows * g.rows + g.cols * g.cols);
@@ -168,7 +202,7 @@ void fill_empty(DistanceTransformResult& result, bool nearest) {
             sentinel);
   std::fill(result.distance.values.begin(), result.distance.values.end(),
             std::sqrt(static_cast<double>(sentinel)));
-  if (nearest) result.nearest = grid_of<std::int64_t>(g, -1);
+  if (nearest) std::fill(result.nearest.values.begin(), result.nearest.values.end(), -1);
 }
 
 std::size_t count_features(const std::vector<std::uint8_t>& values) {
@@ -191,47 +225,120 @@ DistanceTransformResult distance_transform(const BinaryGrid& features,
   const unsigned threads = options.threads == 0 ? default_threads() : options.threads;
   const GridGeometry& geo = features.geometry;
   const std::size_t rows = geo.rows, cols = geo.cols;
+  const bool nearest = options.nearest;
 
   DistanceTransformResult result;
   result.feature_count = count_features(features.values);
   result.has_features = result.feature_count > 0;
   result.squared_distance = grid_of<std::int64_t>(geo, 0);
   result.distance = grid_of<double>(geo, 0.0);
+  if (nearest) result.nearest = grid_of<std::int64_t>(geo, 0);
   if (!result.has_features) {
-    fill_empty(result, options.nearest);
+    fill_empty(result, nearest);
   } else {
-    std::vector<std::int32_t> g = cells<std::int32_t>(rows * cols, 0), near;
-    if (options.nearest) near = cells<std::int32_t>(rows * cols, 0);
     const std::uint8_t* f = features.values.data();
+    ColumnDistances column;
+    column.g = cells<std::int32_t>(rows * cols, 0);
+    if (nearest) column.near = cells<std::int32_t>(rows * cols, 0);
     for_chunks(cols, kColumnBlock, threads, [&](std::size_t c0, std::size_t c1) {
-      if (options.nearest)
-        column_pass_nearest(f, g.data(), near.data(), rows, cols, c0, c1);
+      if (nearest)
+        column_pass_nearest(f, column.g.data(), column.near.data(), rows, cols, c0, c1);
       else
-        column_pass(f, g.data(), rows, cols, c0, c1);
+        column_pass(f, column.g.data(), rows, cols, c0, c1);
     });
-    if (options.nearest) result.nearest = grid_of<std::int64_t>(geo, 0);
     const std::size_t row_chunk = std::max<std::size_t>(1, rows / (8 * threads));
     for_chunks(rows, row_chunk, threads, [&](std::size_t r0, std::size_t r1) {
-      RowScratch scratch(cols);
-      std::vector<std::int32_t> site(options.nearest ? cols : 0);
-      for (std::size_t r = r0; r < r1; ++r) {
-        std::int64_t* sq = result.squared_distance.row_data(r);
-        row_pass(g.data() + r * cols, static_cast<std::int64_t>(cols), scratch, sq,
-                 options.nearest ? site.data() : nullptr);
-        double* d = result.distance.row_data(r);
-        for (std::size_t c = 0; c < cols; ++c) d[c] = std::sqrt(static_cast<double>(sq[c]));
-        if (options.nearest) {
-          std::int64_t* nr = result.nearest.row_data(r);
-          for (std::size_t c = 0; c < cols; ++c)
-            nr[c] = std::int64_t{near[r * cols + site[c]]} * static_cast<std::int64_t>(cols) +
-                    site[c];
-        }
-      }
+      rows_pass(column, result, nearest, r0, r1);
     });
   }
   result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+// ---------------------------------------------------------------------------------------
+// DistanceSampler
+
+namespace {
+
+/// Central differences along a line of n values spaced `stride` apart, one-sided at the
+/// ends, zero for a single value; per map unit.
+void central_differences(const double* v, double* out, std::size_t n, std::size_t stride,
+                         double resolution) {
+  if (n == 1) {
+    out[0] = 0.0;
+    return;
+  }
+  out[0] = (v[stride] - v[0]) / resolution;
+  for (std::size_t i = 1; i + 1 < n; ++i)
+    out[i * stride] = (v[(i + 1) * stride] - v[(i - 1) * stride]) / (2.0 * resolution);
+  out[(n - 1) * stride] = (v[(n - 1) * stride] - v[(n - 2) * stride]) / resolution;
+}
+
+/// Lower cell index and fraction of a continuous coordinate clamped to [0, n − 1].
+void locate(double t, std::size_t n, std::size_t& i0, double& frac) {
+  if (n == 1) {
+    i0 = 0;
+    frac = 0.0;
+    return;
+  }
+  t = std::clamp(t, 0.0, static_cast<double>(n - 1));
+  i0 = std::min(static_cast<std::size_t>(t), n - 2);
+  frac = t - static_cast<double>(i0);
+}
+
+}  // namespace
+
+DistanceSampler::DistanceSampler(Grid<double> field, double value_scale)
+    : geometry_(field.geometry), value_(std::move(field.values)) {
+  validate_grid_shape(geometry_, value_.size(), "DistanceSampler");
+  if (!std::isfinite(value_scale))
+    throw std::invalid_argument("DistanceSampler: value_scale must be finite");
+  for (std::size_t i = 0; i < value_.size(); ++i) {
+    if (!std::isfinite(value_[i]))
+      throw std::invalid_argument("DistanceSampler: non-finite value at cell " + std::to_string(i));
+    value_[i] *= value_scale;
+  }
+  const std::size_t rows = geometry_.rows, cols = geometry_.cols;
+  grad_x_.resize(value_.size());
+  grad_y_.resize(value_.size());
+  for (std::size_t r = 0; r < rows; ++r)
+    central_differences(&value_[r * cols], &grad_x_[r * cols], cols, 1, geometry_.resolution);
+  for (std::size_t c = 0; c < cols; ++c)
+    central_differences(&value_[c], &grad_y_[c], rows, cols, geometry_.resolution);
+}
+
+DistanceSampler::DistanceSampler(const DistanceTransformResult& transform)
+    : DistanceSampler(transform.distance, transform.distance.geometry.resolution) {}
+
+FieldSample DistanceSampler::sample(double x, double y) const {
+  if (!std::isfinite(x) || !std::isfinite(y))
+    throw std::invalid_argument("DistanceSampler::sample: non-finite point");
+  std::size_t c0 = 0, r0 = 0;
+  double fx = 0.0, fy = 0.0;
+  locate(geometry_.col_of_x(x), geometry_.cols, c0, fx);
+  locate(geometry_.row_of_y(y), geometry_.rows, r0, fy);
+  const std::size_t dc = geometry_.cols > 1 ? 1 : 0;
+  const std::size_t dr = geometry_.rows > 1 ? geometry_.cols : 0;
+  const std::size_t i = r0 * geometry_.cols + c0;
+  // Weights of the cells (r0, c0), (r0, c0+1), (r0+1, c0), (r0+1, c0+1).
+  const double w00 = (1 - fx) * (1 - fy), w01 = fx * (1 - fy), w10 = (1 - fx) * fy, w11 = fx * fy;
+  const auto bilinear = [&](const std::vector<double>& v) {
+    return w00 * v[i] + w01 * v[i + dc] + w10 * v[i + dr] + w11 * v[i + dr + dc];
+  };
+  return {bilinear(value_), bilinear(grad_x_), bilinear(grad_y_)};
+}
+
+Eigen::Matrix<double, Eigen::Dynamic, 3> DistanceSampler::sample(const PointSet& points) const {
+  if (points.cols() != 2)
+    throw std::invalid_argument("DistanceSampler::sample: points must be 2-D, got " +
+                                std::to_string(points.cols()) + " columns");
+  Eigen::Matrix<double, Eigen::Dynamic, 3> out(points.rows(), 3);
+  for (Eigen::Index k = 0; k < points.rows(); ++k) {
+    const FieldSample s = sample(points(k, 0), points(k, 1));
+    out.row(k) << s.value, s.d_dx, s.d_dy;
+  }
+  return out;
 }
 
 }  // namespace isense::core

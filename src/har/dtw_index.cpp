@@ -32,14 +32,20 @@ double nearest_values(const double* a, const int* perm, const double* b, int n, 
 
 }  // namespace
 
-/// Per-query data and scratch (one per thread).
+/// Per-query data and scratch (one per thread): the query's envelope and sorted values,
+/// and the batch of candidates waiting for the lane-parallel DP with their row tails.
 struct DtwIndex::Query {
-  Query(const double* q_, int n) : q(q_), upper(n), lower(n), sorted(q_, q_ + n), perm(n),
-                                   row_lb(n), tail(n), dp(2 * (std::size_t(n) + 1)) {}
+  Query(const double* q_, int n)
+      : q(q_), upper(std::size_t(n)), lower(std::size_t(n)), sorted(q_, q_ + n),
+        perm(std::size_t(n)), row_lb(std::size_t(n)),
+        tails(std::size_t(n) * detail::kDtwLanes) {}
   const double* q;
   std::vector<double> upper, lower, sorted;
   std::vector<int> perm;
-  std::vector<double> row_lb, tail, dp;
+  std::vector<double> row_lb;
+  std::vector<double> tails;  ///< n × kDtwLanes: lane l's tail[i] at i·kDtwLanes + l
+  int pending[detail::kDtwLanes] = {};
+  int count = 0;
 };
 
 DtwIndex::DtwIndex(const Eigen::MatrixXd& X, const Eigen::VectorXi& labels, int num_classes,
@@ -58,14 +64,18 @@ DtwIndex::DtwIndex(const Eigen::MatrixXd& X, const Eigen::VectorXi& labels, int 
   }
 }
 
-// The cascade, cheapest first; a candidate is dropped when a lower bound exceeds the
-// group's best distance so far. Bounds and DTW are sums of ≤ n nonnegative terms whose
-// rounding differs, so the threshold is widened by a relative 4(n + 4)ε: pruning never
-// drops a candidate whose computed distance would tie or win.
-void DtwIndex::visit(Query& q, int j, bool per_class, double* best, int* arg) const {
-  const int g = per_class ? label_[std::size_t(j)] : 0;
+double DtwIndex::threshold(const double* best, int j, bool per_class) const {
+  // Bounds and DTW are sums of ≤ n nonnegative terms whose rounding differs, so the
+  // threshold is widened by a relative 4(n + 4)ε: pruning never drops a candidate whose
+  // computed distance would tie or win.
   const double slack = 1.0 + 4.0 * (n_ + 4) * std::numeric_limits<double>::epsilon();
-  const double thr = best[g] * slack;
+  return best[per_class ? label_[std::size_t(j)] : 0] * slack;
+}
+
+// The cascade, cheapest first; a candidate is dropped when a lower bound exceeds its
+// group's best distance so far, else it joins the batch for the DP.
+void DtwIndex::consider(Query& q, int j, bool per_class, double* best, int* arg) const {
+  const double thr = threshold(best, j, per_class);
   const double* s = seq(j);
   if (detail::lb_kim(q.q, s, n_, w_) > thr) return;
   if (detail::lb_keogh(s, q.upper.data(), q.lower.data(), n_) > thr) return;  // columns
@@ -80,21 +90,41 @@ void DtwIndex::visit(Query& q, int j, bool per_class, double* best, int* arg) co
     rows += q.row_lb[std::size_t(i)];
   }
   if (rows > thr) return;
-  if (nearest_values(&sorted_[off], nullptr, q.sorted.data(), n_, nullptr) > thr) return;
   double acc = 0.0;
   for (int i = n_ - 1; i >= 0; --i) {
-    q.tail[std::size_t(i)] = acc;
+    q.tails[std::size_t(i) * detail::kDtwLanes + std::size_t(q.count)] = acc;
     acc += q.row_lb[std::size_t(i)];
   }
-  const double d = detail::dtw_kernel(q.q, s, n_, w_, thr, q.tail.data(), q.dp.data());
-  if (d == kInf) return;  // abandoned: cannot beat the threshold
-  const int a = arg[g];
-  const bool wins = a < 0 || d < best[g] ||
-                    (d == best[g] && (per_class ? j < a : label_[std::size_t(j)] < label_[std::size_t(a)]));
-  if (wins) {
-    best[g] = d;
-    arg[g] = j;
+  q.pending[q.count++] = j;
+  if (q.count == detail::kDtwLanes) flush(q, per_class, best, arg);
+}
+
+void DtwIndex::flush(Query& q, bool per_class, double* best, int* arg) const {
+  if (q.count == 0) return;
+  const double* b[detail::kDtwLanes];
+  double abandon[detail::kDtwLanes], d[detail::kDtwLanes];
+  for (int l = 0; l < detail::kDtwLanes; ++l) {
+    const bool used = l < q.count;
+    b[l] = seq(q.pending[used ? l : 0]);
+    abandon[l] = used ? threshold(best, q.pending[l], per_class) : -1.0;  // −1: dies at once
+    if (!used)
+      for (int i = 0; i < n_; ++i) q.tails[std::size_t(i) * detail::kDtwLanes + std::size_t(l)] = 0.0;
   }
+  detail::dtw_kernel_batch(q.q, b, n_, w_, abandon, q.tails.data(), d);
+  for (int l = 0; l < q.count; ++l) {
+    if (d[l] == kInf) continue;  // abandoned: cannot beat the threshold
+    const int j = q.pending[l];
+    const int g = per_class ? label_[std::size_t(j)] : 0;
+    const int a = arg[g];
+    const bool wins = a < 0 || d[l] < best[g] ||
+                      (d[l] == best[g] &&
+                       (per_class ? j < a : label_[std::size_t(j)] < label_[std::size_t(a)]));
+    if (wins) {
+      best[g] = d[l];
+      arg[g] = j;
+    }
+  }
+  q.count = 0;
 }
 
 void DtwIndex::search(const double* qp, bool per_class, double* best, int* arg) const {
@@ -118,7 +148,7 @@ void DtwIndex::search(const double* qp, bool per_class, double* best, int* arg) 
   }
   std::vector<int> seeds;
   if (per_class) {
-    std::vector<int> nearest(std::size_t(num_classes_), -1);
+    std::vector<int> nearest(static_cast<std::size_t>(num_classes_), -1);
     for (int j = 0; j < size_; ++j) {
       int& k = nearest[std::size_t(label_[std::size_t(j)])];
       if (k < 0 || l1[std::size_t(j)] < l1[std::size_t(k)]) k = j;
@@ -134,13 +164,15 @@ void DtwIndex::search(const double* qp, bool per_class, double* best, int* arg) 
     });
     seeds.resize(std::size_t(m));
   }
-  std::vector<char> seen(std::size_t(size_), 0);
+  std::vector<char> seen(static_cast<std::size_t>(size_), 0);
   for (int j : seeds) {
     seen[std::size_t(j)] = 1;
-    visit(q, j, per_class, best, arg);
+    consider(q, j, per_class, best, arg);
   }
+  flush(q, per_class, best, arg);
   for (int j = 0; j < size_; ++j)
-    if (!seen[std::size_t(j)]) visit(q, j, per_class, best, arg);
+    if (!seen[std::size_t(j)]) consider(q, j, per_class, best, arg);
+  flush(q, per_class, best, arg);
 }
 
 }  // namespace isense::har

@@ -20,7 +20,9 @@ class DtwIndex {
 
  private:
   struct Query;
-  void visit(Query& q, int j, bool per_class, double* best, int* arg) const;
+  double threshold(const double* best, int j, bool per_class) const;
+  void consider(Query& q, int j, bool per_class, double* best, int* arg) const;
+  void flush(Query& q, bool per_class, double* best, int* arg) const;
   const double* seq(int j) const { return &seq_[std::size_t(j) * std::size_t(n_)]; }
   int n_, w_, num_classes_, size_;
   std::vector<double> seq_, upper_, lower_, sorted_;  ///< size × n, row-major

@@ -12,6 +12,15 @@ inline int dtw_band(int n, int window) { return window < 0 || window >= n - 1 ? 
 double dtw_kernel(const double* a, const double* b, int n, int w, double abandon,
                   const double* tail, double* buf);
 
+/// Sequences per dtw_kernel_batch call.
+inline constexpr int kDtwLanes = 8;
+
+/// dtw_kernel of `a` against kDtwLanes sequences b[l] at once: out[l] = the distance, or +∞
+/// once lane l's row minimum + tail[i·kDtwLanes + l] exceeds abandon[l] (tail may be
+/// nullptr). Each lane equals dtw_kernel bit for bit; uses AVX-512/AVX2 when the CPU has them.
+void dtw_kernel_batch(const double* a, const double* const* b, int n, int w,
+                      const double* abandon, const double* tail, double* out);
+
 /// LB_Kim (first/last cells, plus the cheapest second/second-to-last step when n ≥ 4):
 /// every warping path contains these cells.
 double lb_kim(const double* a, const double* b, int n, int w);

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "har/spectrum.hpp"
 #include "isense/core/error.hpp"
@@ -47,7 +49,8 @@ double time_features(const double* s, double* d, int c, double* f) {
     sum += s[i];
   }
   // A constant channel has mean exactly its value, so every deviation is exactly 0.
-  const double mu = mn == mx ? mn : sum / kN;
+  // (A NaN escapes min/max but not the sum, so the mean stays NaN for the caller's check.)
+  const double mu = mn == mx && std::isfinite(sum) ? mn : sum / kN;
   double m2 = 0.0, m3 = 0.0, m4 = 0.0, abs_sum = 0.0;
   for (int i = 0; i < kN; ++i) {
     const double e = s[i] - mu, e2 = e * e;
@@ -107,22 +110,27 @@ void dft_peaks(const double* power, double abs_sum, int c, double* f) {
   }
 }
 
-/// Shape 125 x 45 and finite values; `where` names the segment in messages.
-void check_segment(const Segment& segment, const std::string& where) {
+void check_shape(const Segment& segment, const std::string& where) {
   if (segment.rows() != kN || segment.cols() != kC)
     throw std::invalid_argument((where.empty() ? "" : where + ": ") + "segment must be " +
                                 std::to_string(kN) + " x " + std::to_string(kC) + ", got " +
                                 std::to_string(segment.rows()) + " x " + std::to_string(segment.cols()));
-  if (segment.allFinite()) return;
+}
+
+/// Throws naming the first non-finite value (row = line, channel = field).
+void check_finite(const Segment& segment, const std::string& where) {
   for (Eigen::Index c = 0; c < segment.cols(); ++c)
     for (Eigen::Index r = 0; r < segment.rows(); ++r)
       if (!std::isfinite(segment(r, c)))
         throw core::InputError(where.empty() ? "segment" : where, static_cast<std::size_t>(r + 1),
                                channel_name(static_cast<int>(c)), "non-finite value");
+  throw core::InputError(where.empty() ? "segment" : where, 0, "", "values too large: the features overflow");
 }
 
-/// All 1,170 features of a checked segment into f[0..1170).
-void extract_into(const Segment& segment, double* f) {
+/// All 1,170 features of a 125 x 45 segment into f[0..1170). Returns false when a value
+/// is not finite (a non-finite value makes its channel's sum non-finite), saving a
+/// separate pass over the data.
+bool extract_into(const Segment& segment, double* f) {
   detail::SpectrumWorkspace& ws = detail::thread_spectrum_workspace();
   std::array<double, kC> abs_sum;
   for (int c = 0; c < kC; ++c) {
@@ -132,6 +140,9 @@ void extract_into(const Segment& segment, double* f) {
   }
   ws.compute();  // the DFT of the centred signal: same S_DFT(k) for k >= 1
   for (int c = 0; c < kC; ++c) dft_peaks(ws.power(c), abs_sum[static_cast<std::size_t>(c)], c, f);
+  for (int c = 0; c < kC; ++c)
+    if (!std::isfinite(f[kMeanBlock * kC + c])) return false;
+  return true;
 }
 
 }  // namespace
@@ -145,25 +156,31 @@ std::vector<std::string> feature_names() {
 }
 
 Eigen::VectorXd extract_features(const Segment& segment) {
-  check_segment(segment, "");
+  check_shape(segment, "");
   Eigen::VectorXd f(kNumFeatures);
-  extract_into(segment, f.data());
+  if (!extract_into(segment, f.data())) check_finite(segment, "");
   return f;
 }
 
 Eigen::MatrixXd extract_features(const Dataset& data, unsigned threads) {
   const std::size_t n = data.size();
-  for (std::size_t i = 0; i < n; ++i)
-    check_segment(data.signals[i], i < data.source.size() ? data.source[i] : "segment " + std::to_string(i));
   Eigen::MatrixXd X(static_cast<Eigen::Index>(n), kNumFeatures);
-  // Blocks of consecutive segments per task: each thread then fills whole cache lines
-  // of the column-major result.
+  // Blocks of consecutive segments per task, transposed into the column-major result
+  // column by column: 16 contiguous values per column instead of 1,170 scattered
+  // writes (one page each) per segment.
   constexpr std::size_t kBlock = 16;
   core::parallel_for((n + kBlock - 1) / kBlock, [&](std::size_t b) {
-    std::array<double, kNumFeatures> f;
-    for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
-      extract_into(data.signals[i], f.data());
-      for (int j = 0; j < kNumFeatures; ++j) X(static_cast<Eigen::Index>(i), j) = f[static_cast<std::size_t>(j)];
+    thread_local std::vector<double> buffer(kBlock * kNumFeatures);
+    const std::size_t first = b * kBlock, count = std::min(n, first + kBlock) - first;
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t i = first + k;
+      auto where = [&] { return i < data.source.size() ? data.source[i] : "segment " + std::to_string(i); };
+      check_shape(data.signals[i], data.signals[i].rows() == kN && data.signals[i].cols() == kC ? "" : where());
+      if (!extract_into(data.signals[i], buffer.data() + k * kNumFeatures)) check_finite(data.signals[i], where());
+    }
+    for (int j = 0; j < kNumFeatures; ++j) {
+      double* column = X.col(j).data() + first;
+      for (std::size_t k = 0; k < count; ++k) column[k] = buffer[k * kNumFeatures + static_cast<std::size_t>(j)];
     }
   }, threads);
   return X;

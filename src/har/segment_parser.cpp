@@ -1,6 +1,7 @@
 #include "har/segment_parser.hpp"
 
 #include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -35,8 +36,33 @@ std::string cell_text(const char* p, const char* end) {
   return std::string(p, q);
 }
 
-/// Parses the 45 cells of one line into row `row` of `out` (a row-major buffer).
-void parse_line(std::string_view line, double* out, const std::string& name, std::size_t lineno) {
+/// Clinger's fast path for plain decimals "[-]ddd[.ddd]" with at most 15 significant
+/// digits and at most 22 fraction digits (nearly every cell of the data set): the
+/// mantissa and 10^k are exact doubles, so one IEEE division rounds correctly, giving
+/// the same value as from_chars. Returns nullptr when the text needs the general parser
+/// (exponent, more digits, no digits, inf/nan, ...).
+const char* parse_plain_decimal(const char* p, const char* end, double* value) {
+  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                      1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                      1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  const bool negative = p < end && *p == '-';
+  if (negative) ++p;
+  std::uint64_t mantissa = 0;
+  int digits = 0, fraction = 0;
+  for (; p < end && *p >= '0' && *p <= '9'; ++p, ++digits) mantissa = mantissa * 10 + static_cast<unsigned>(*p - '0');
+  if (p < end && *p == '.')
+    for (++p; p < end && *p >= '0' && *p <= '9'; ++p, ++digits, ++fraction)
+      mantissa = mantissa * 10 + static_cast<unsigned>(*p - '0');
+  if (digits == 0 || digits > 15 || fraction > 22) return nullptr;
+  if (p < end && (*p == 'e' || *p == 'E' || *p == '.')) return nullptr;
+  const double v = static_cast<double>(mantissa) / kPow10[fraction];
+  *value = negative ? -v : v;
+  return p;
+}
+
+/// Parses the 45 cells of one line into `out[0], out[stride], ...`.
+void parse_line(std::string_view line, double* out, std::size_t stride, const std::string& name,
+                std::size_t lineno) {
   const char* p = line.data();
   const char* end = p + line.size();
   for (int col = 0;; ++col) {
@@ -47,8 +73,14 @@ void parse_line(std::string_view line, double* out, const std::string& name, std
     while (p < end && is_blank(*p)) ++p;
     if (p < end && *p == '+') ++p;  // from_chars rejects an explicit plus sign
     double v = 0.0;
-    const auto [ptr, ec] = std::from_chars(p, end, v, std::chars_format::general);
-    const char* after = ptr;
+    const char* fast = parse_plain_decimal(p, end, &v);
+    std::errc ec{};
+    const char* after = fast;
+    if (!fast) {
+      const auto r = std::from_chars(p, end, v, std::chars_format::general);
+      ec = r.ec;
+      after = r.ptr;
+    }
     while (after < end && is_blank(*after)) ++after;
     const bool ends_cell = after == end || *after == ',';
     if (ec == std::errc::result_out_of_range)
@@ -62,7 +94,7 @@ void parse_line(std::string_view line, double* out, const std::string& name, std
     if (!std::isfinite(v))
       throw core::InputError(name, lineno, column_field(col),
                              "not a finite number: '" + cell_text(cell, end) + "'");
-    out[col] = v;
+    out[static_cast<std::size_t>(col) * stride] = v;
     if (after == end) {
       if (col + 1 != kNumChannels)
         throw core::InputError(name, lineno, column_field(col + 1), "expected " +
@@ -76,10 +108,13 @@ void parse_line(std::string_view line, double* out, const std::string& name, std
 }  // namespace
 
 Segment parse_segment(std::string_view text, const std::string& name, bool require_125_rows) {
-  std::vector<double> values;  // row-major
-  values.reserve(static_cast<std::size_t>(kSamplesPerSegment) * kNumChannels);
-  std::size_t lineno = 0;
-  std::size_t pos = 0;
+  // With 125 rows required, cells go straight into the column-major segment; otherwise
+  // into a growing row-major buffer.
+  constexpr auto kRows = static_cast<std::size_t>(kSamplesPerSegment);
+  Segment fixed;
+  std::vector<double> grown;
+  if (require_125_rows) fixed.resize(kSamplesPerSegment, kNumChannels);
+  std::size_t rows = 0, lineno = 0, pos = 0;
   while (pos < text.size()) {
     const char* nl = static_cast<const char*>(std::memchr(text.data() + pos, '\n', text.size() - pos));
     const std::size_t stop = nl ? static_cast<std::size_t>(nl - text.data()) : text.size();
@@ -90,23 +125,28 @@ Segment parse_segment(std::string_view text, const std::string& name, bool requi
       if (all_blank(text.substr(stop))) break;  // trailing blank lines end the file
       throw core::InputError(name, lineno, "", "blank line inside the data");
     }
-    const std::size_t rows = values.size() / kNumChannels;
-    if (require_125_rows && rows == static_cast<std::size_t>(kSamplesPerSegment))
-      throw core::InputError(name, lineno, "", "expected " + std::to_string(kSamplesPerSegment) +
-                                                   " rows, found more");
-    values.resize(values.size() + kNumChannels);
-    parse_line(line, values.data() + rows * kNumChannels, name, lineno);
+    if (require_125_rows) {
+      if (rows == kRows)
+        throw core::InputError(name, lineno, "", "expected " + std::to_string(kRows) + " rows, found more");
+      parse_line(line, fixed.data() + rows, kRows, name, lineno);
+    } else {
+      grown.resize(grown.size() + kNumChannels);
+      parse_line(line, grown.data() + rows * kNumChannels, 1, name, lineno);
+    }
+    ++rows;
     pos = stop + 1;
   }
-  const std::size_t rows = values.size() / kNumChannels;
   if (rows == 0)
     throw core::InputError(name, 1, "", "empty file: expected rows of " +
                                             std::to_string(kNumChannels) + " numbers");
-  if (require_125_rows && rows != static_cast<std::size_t>(kSamplesPerSegment))
-    throw core::InputError(name, rows + 1, "", "expected " + std::to_string(kSamplesPerSegment) +
-                                                   " rows, found " + std::to_string(rows));
+  if (require_125_rows) {
+    if (rows != kRows)
+      throw core::InputError(name, rows + 1, "", "expected " + std::to_string(kRows) +
+                                                     " rows, found " + std::to_string(rows));
+    return fixed;
+  }
   using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  return Eigen::Map<const RowMajor>(values.data(), static_cast<Eigen::Index>(rows), kNumChannels);
+  return Eigen::Map<const RowMajor>(grown.data(), static_cast<Eigen::Index>(rows), kNumChannels);
 }
 
 }  // namespace isense::har::detail

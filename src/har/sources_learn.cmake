@@ -7,4 +7,5 @@ target_sources(isense PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/ann.cpp
   ${CMAKE_CURRENT_LIST_DIR}/pca.cpp
   ${CMAKE_CURRENT_LIST_DIR}/feature_selection.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/subset_evaluators.cpp
 )

@@ -16,10 +16,12 @@ constexpr int kFirstSlot = 16;
 constexpr int kSlots = 240;
 
 // State of the page being drawn; render_to_file serializes pages, so one suffices.
-double g_scale = 1.0;  // min(width, height) / kReferenceSide
+double g_scale = 1.0;  // (width + height) / kReferencePerimeter: line widths only
 int g_next_slot = 0;
 
-constexpr double kReferenceSide = 600.0;  // page side at which sizes are PLplot's defaults
+// PLplot already sizes text and ticks in proportion to width + height; line widths are
+// in device units, so they get the same factor, 1 at 800 × 600.
+constexpr double kReferencePerimeter = 1400.0;
 constexpr double kTextScale = 0.95;       // of PLplot's default character height
 constexpr double kMarkerScale = 0.6;      // marker glyphs relative to text
 
@@ -58,16 +60,14 @@ std::string plain_text(std::string_view text) {
 }
 
 void begin_page(plstream& pls, const Figure& figure) {
-  g_scale = std::min(figure.width_px, figure.height_px) / kReferenceSide;
+  g_scale = (figure.width_px + figure.height_px) / kReferencePerimeter;
   g_next_slot = 0;
   pls.scmap0n(kFirstSlot + kSlots);
   pls.scol0(0, 255, 255, 255);
   pls.scol0(kInk, 0, 0, 0);
   pls.scol0(kGrid, 215, 215, 215);
   pls.adv(0);
-  pls.schr(0.0, kTextScale * g_scale);
-  pls.smaj(0.0, g_scale);
-  pls.smin(0.0, g_scale);
+  pls.schr(0.0, kTextScale);
   use_black(pls);
   pls.width(page_line_width(1.0));
 }
@@ -114,9 +114,9 @@ const char* marker_glyph(Marker marker) {
 void draw_markers(plstream& pls, const std::vector<double>& x, const std::vector<double>& y,
                   Marker marker, double scale) {
   if (marker == Marker::kNone || x.empty()) return;
-  pls.schr(0.0, kTextScale * g_scale * kMarkerScale * scale);
+  pls.schr(0.0, kTextScale * kMarkerScale * scale);
   pls.string(static_cast<PLINT>(x.size()), x.data(), y.data(), marker_glyph(marker));
-  pls.schr(0.0, kTextScale * g_scale);
+  pls.schr(0.0, kTextScale);
 }
 
 AxisRange padded(double lo, double hi, double fraction) {
@@ -128,7 +128,7 @@ AxisRange padded(double lo, double hi, double fraction) {
   return {lo - pad, hi + pad};
 }
 
-void scale_text(plstream& pls, double factor) { pls.schr(0.0, kTextScale * g_scale * factor); }
+void scale_text(plstream& pls, double factor) { pls.schr(0.0, kTextScale * factor); }
 
 double text_height_mm(plstream& pls) {
   PLFLT def = 0.0, height = 0.0;

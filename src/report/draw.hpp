@@ -16,7 +16,7 @@ namespace isense::report::detail {
 std::string plain_text(std::string_view text);
 
 /// Page set-up every figure starts with: white page, black ink, one viewport per page,
-/// text, ticks and line widths scaled to the smaller side of the page.
+/// line widths scaled with the page as PLplot scales text (by width + height).
 void begin_page(plstream& pls, const Figure& figure);
 
 /// Line width for a relative width w, scaled to the page.

@@ -100,6 +100,29 @@ INSTANTIATE_TEST_SUITE_P(OddShapes, EdtVersusBruteForce,
                                            // > 256 columns: several column blocks
                                            Shape{3, 600}, Shape{24, 150}, Shape{150, 24}));
 
+// rows² + cols² ≥ 2³¹: squared distances beyond int32 (the wide code path).
+TEST(DistanceTransform, LongLinesBeyondInt32) {
+  constexpr std::size_t kLength = 50000;
+  for (const bool vertical : {false, true}) {
+    BinaryGrid grid = vertical ? BinaryGrid(kLength, 1) : BinaryGrid(1, kLength);
+    grid.values[7] = 1;
+    grid.values[30000] = 1;
+    DistanceTransformOptions options;
+    options.nearest = true;
+    options.threads = 0;  // default_threads()
+    const DistanceTransformResult r = distance_transform(grid, options);
+    for (std::size_t i = 0; i < kLength; ++i) {
+      const auto d7 = static_cast<std::int64_t>(i) - 7;
+      const auto d30k = static_cast<std::int64_t>(i) - 30000;
+      const std::int64_t want = std::min(d7 * d7, d30k * d30k);
+      ASSERT_EQ(r.squared_distance.values[i], want) << i;
+      ASSERT_EQ(r.distance.values[i], std::sqrt(static_cast<double>(want))) << i;
+      ASSERT_EQ(r.nearest.values[i], d7 * d7 <= d30k * d30k ? 7 : 30000) << i;
+    }
+    EXPECT_EQ(r.squared_distance.values[kLength - 1], squared(kLength - 1 - 30000));
+  }
+}
+
 TEST(DistanceTransform, SingleFeatureGivesEuclideanDistance) {
   BinaryGrid grid(9, 12);
   grid(4, 7) = 1;

@@ -6,7 +6,7 @@
 #include <random>
 #include <sstream>
 
-#include "har/learn_test_util.hpp"
+#include "learn_test_util.hpp"
 #include "isense/core/error.hpp"
 #include "isense/har/ann.hpp"
 
@@ -91,9 +91,9 @@ TEST(Ann, RuleEqualsTheThesisCriterionForEveryTrueClass) {
 }
 
 TEST(Ann, PredictAppliesTheRuleWithTheOptionsThreshold) {
-  const auto train = blobs(3, 30, 3, 1.0, 1.0, 23);  // overlapping: some outputs are weak
+  const auto train = blobs(3, 30, 3, 0.2, 1.0, 23);  // overlapping: some outputs are weak
   ClassifierOptions o;
-  o.ann_max_epochs = 200;
+  o.ann_max_epochs = 20;
   Ann ann(o);
   ann.fit(train.X, train.y, 3);
   const Eigen::MatrixXd s = ann.scores(train.X);

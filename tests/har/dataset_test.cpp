@@ -7,10 +7,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <charconv>
 #include <chrono>
+#include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -490,6 +494,41 @@ TEST(ReadSegmentFile, AcceptsCrlfAndTrailingBlankLines) {
   const Segment s = read_segment_file(dir.path() / "s.txt");
   EXPECT_EQ(s.rows(), kSamplesPerSegment);
   EXPECT_DOUBLE_EQ(s(124, 44), mini_value(1, 1, 124, 44));
+}
+
+TEST(ReadSegmentFile, FastDecimalPathEqualsFromChars) {
+  // The parser's plain-decimal fast path must give the bits std::from_chars gives.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> mag(-7.0, 3.0);
+  std::uniform_int_distribution<int> fmt(0, 5), digits(0, 17);
+  std::vector<std::string> cells = {"-0", "0", "0.0", "-0.000", "1.", ".5", "-.25", "9007199254740993",
+                                    "0.1", "123456789012345", "1234567890123456", "0.30000000000000004",
+                                    "-5.8e-05", "1E3", "000000000000000001.5"};
+  char buf[64];
+  while (cells.size() % kNumChannels != 0 || cells.size() < 45 * 400) {
+    const double v = (rng() % 2 ? -1.0 : 1.0) * std::pow(10.0, mag(rng));
+    const int d = digits(rng);
+    switch (fmt(rng)) {
+      case 0: std::snprintf(buf, sizeof buf, "%.*f", d, v); break;
+      case 1: std::snprintf(buf, sizeof buf, "%.*g", d + 1, v); break;
+      case 2: std::snprintf(buf, sizeof buf, "%.*e", d, v); break;
+      case 3: std::snprintf(buf, sizeof buf, "%.5g", v); break;
+      default: std::snprintf(buf, sizeof buf, "%.17g", v); break;
+    }
+    cells.emplace_back(buf);
+  }
+  std::string text;
+  for (std::size_t i = 0; i < cells.size(); ++i) text += cells[i] + ((i + 1) % kNumChannels ? "," : "\n");
+  TempDir dir;
+  write_file(dir.path() / "many.txt", text);
+  const Segment s = read_segment_file(dir.path() / "many.txt", false);
+  ASSERT_EQ(static_cast<std::size_t>(s.size()), cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    double want = 0.0;
+    std::from_chars(cells[i].data(), cells[i].data() + cells[i].size(), want);
+    const double got = s(static_cast<Eigen::Index>(i / kNumChannels), static_cast<Eigen::Index>(i % kNumChannels));
+    ASSERT_EQ(std::memcmp(&got, &want, sizeof got), 0) << cells[i] << ": " << got << " vs " << want;
+  }
 }
 
 TEST(DatasetNames, ActivitiesAndChannels) {

@@ -197,7 +197,9 @@ TEST(ExtractFeatures, ChannelsGoToTheirOwnColumns) {
   EXPECT_EQ(names[kFreq1 * kC + 37], "LL.y-acc.dft-freq-1");
   EXPECT_NEAR(feature(f, kFreq1, 37), 4.0, kExactTol);
   for (int c = 0; c < kC; ++c)
-    if (c != 37) EXPECT_EQ(feature(f, kPeak1, c), 0.0) << names[kPeak1 * kC + c];
+    if (c != 37) {
+      EXPECT_EQ(feature(f, kPeak1, c), 0.0) << names[kPeak1 * kC + c];
+    }
 }
 
 TEST(ExtractFeatures, RejectsBadSegments) {
@@ -212,6 +214,22 @@ TEST(ExtractFeatures, RejectsBadSegments) {
     EXPECT_EQ(e.line(), 4u);
     EXPECT_EQ(e.field(), "T.z-acc");
   }
+  Dataset d;
+  for (int i = 0; i < 20; ++i) {
+    d.signals.push_back(Segment::Random(kN, kC));
+    d.source.push_back("seg" + std::to_string(i));
+  }
+  d.signals[17](100, 40) = -std::numeric_limits<double>::infinity();  // in a varying channel
+  try {
+    extract_features(d, 2);
+    ADD_FAILURE() << "inf accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.file(), "seg17");
+    EXPECT_EQ(e.line(), 101u);
+    EXPECT_EQ(e.field(), "LL.y-gyro");  // channel 40 = 9 * 4 + 4
+  }
+  d.signals[17] = Segment::Zero(kN, 44);
+  EXPECT_THROW(extract_features(d, 1), std::invalid_argument);
 }
 
 TEST(ExtractFeatures, DatasetMatrixEqualsPerSegmentAndIsThreadIndependent) {

@@ -7,7 +7,7 @@
 #include <limits>
 #include <sstream>
 
-#include "har/learn_test_util.hpp"
+#include "learn_test_util.hpp"
 #include "isense/core/error.hpp"
 #include "isense/har/classifier.hpp"
 

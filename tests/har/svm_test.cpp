@@ -9,7 +9,7 @@
 #include <sstream>
 #include <vector>
 
-#include "har/learn_test_util.hpp"
+#include "learn_test_util.hpp"
 #include "isense/core/error.hpp"
 #include "isense/har/svm.hpp"
 

@@ -1,3 +1,4 @@
 # (filled by its module)
 include(${CMAKE_CURRENT_LIST_DIR}/tests_data.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/tests_learn.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/tests_models.cmake)

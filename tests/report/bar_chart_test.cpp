@@ -19,8 +19,10 @@ BarChart accuracies() {
   chart.y_label = "accuracy [%]";
   chart.categories = {"BDM", "RBA", "LSM", "k-NN", "DTW", "SVM", "ANN"};
   chart.series = {
-      {"RRSS", {99.2, 84.5, 89.6, 98.7, 83.2, 98.8, 96.2}, {0.1, 1.2, 0.9, 0.3, 2.1, 0.2, 0.7}},
-      {"L1O", {75.8, 57.2, 79.0, 67.6, 57.8, 75.9, 67.6}, {9.1, 8.2, 6.5, 10.0, 7.2, 9.8, 8.8}},
+      testing::bar_series("RRSS", {99.2, 84.5, 89.6, 98.7, 83.2, 98.8, 96.2},
+                          {0.1, 1.2, 0.9, 0.3, 2.1, 0.2, 0.7}),
+      testing::bar_series("L1O", {75.8, 57.2, 79.0, 67.6, 57.8, 75.9, 67.6},
+                          {9.1, 8.2, 6.5, 10.0, 7.2, 9.8, 8.8}),
   };
   return chart;
 }
@@ -40,7 +42,8 @@ TEST_P(BarChartFormat, WritesNegativeValuesLongNamesAndNoErrors) {
   ScratchDir dir;
   BarChart chart;
   chart.categories = {"a rather long category name", "another long category name", "x"};
-  chart.series = {{"", {-1.0, 2.0, 0.0}, {}, Color{10, 20, 30}}};
+  chart.series = {testing::bar_series("", {-1.0, 2.0, 0.0}, {})};
+  chart.series[0].color = Color{10, 20, 30};
   const auto path = dir / ("signed." + GetParam());
   write_bar_chart(path, chart);
   expect_figure(path, 800, 600, "");

@@ -11,7 +11,11 @@
 #include <iterator>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "isense/report/bar_chart.hpp"
+#include "isense/report/overlay.hpp"
 
 namespace isense::report::testing {
 
@@ -115,6 +119,29 @@ void expect_invalid(F&& f, const std::string& field) {
     EXPECT_NE(std::string(e.what()).find(field), std::string::npos)
         << "message \"" << e.what() << "\" does not name " << field;
   }
+}
+
+/// Layers and series from their required parts (the rest keeps its defaults).
+inline PointLayer points_layer(std::string name, core::PointSet points) {
+  PointLayer layer;
+  layer.name = std::move(name);
+  layer.points = std::move(points);
+  return layer;
+}
+inline PolylineLayer curve_layer(std::string name, core::PointSet vertices, bool closed) {
+  PolylineLayer layer;
+  layer.name = std::move(name);
+  layer.vertices = std::move(vertices);
+  layer.closed = closed;
+  return layer;
+}
+inline BarSeries bar_series(std::string name, std::vector<double> values,
+                            std::vector<double> errors) {
+  BarSeries series;
+  series.name = std::move(name);
+  series.values = std::move(values);
+  series.errors = std::move(errors);
+  return series;
 }
 
 /// The two output formats, for parameterized tests.

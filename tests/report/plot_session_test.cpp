@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <regex>
 #include <stdexcept>
 #include <thread>
 
@@ -93,6 +94,11 @@ TEST(PlotSession, CreatesMissingDirectoriesAndReplacesExistingFiles) {
   EXPECT_TRUE(dir.temporaries().empty());
 }
 
+// The file's bytes, with cairo's process-wide surface counter ("surface167") masked.
+std::string normalized(const fs::path& path) {
+  return std::regex_replace(testing::read_bytes(path), std::regex("surface[0-9]+"), "surface");
+}
+
 TEST(PlotSession, RepeatedFiguresAreIdentical) {
   // Same input, same bytes: nothing of one figure's PLplot state leaks into the next.
   ScratchDir dir;
@@ -101,10 +107,10 @@ TEST(PlotSession, RepeatedFiguresAreIdentical) {
     write_line_plot(first, small_plot("again"));
     BarChart other;
     other.categories = {"a", "b"};
-    other.series = {{"s", {1.0, 2.0}, {0.1, 0.2}}};
+    other.series = {testing::bar_series("s", {1.0, 2.0}, {0.1, 0.2})};
     write_bar_chart(dir / ("between." + ext), other);
     write_line_plot(second, small_plot("again"));
-    EXPECT_EQ(testing::read_bytes(first), testing::read_bytes(second)) << ext;
+    EXPECT_TRUE(normalized(first) == normalized(second)) << ext << " files differ";
   }
 }
 
@@ -131,7 +137,7 @@ TEST(PlotSession, ConcurrentFiguresAllComeOutWhole) {
       } else {
         ScatterPlot plot;
         plot.title = name;
-        plot.point_sets = {PointLayer{"p", core::PointSet::Random(50, 2)}};
+        plot.point_sets = {testing::points_layer("p", core::PointSet::Random(50, 2))};
         write_scatter_plot(dir / (name + ".svg"), plot);
       }
     }

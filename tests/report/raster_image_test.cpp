@@ -38,8 +38,9 @@ RasterImage distance_image(int rows, int cols) {
     ring(i, 0) = 2.0 * std::cos(2.0 * M_PI * i / 60);
     ring(i, 1) = 2.0 * std::sin(2.0 * M_PI * i / 60);
   }
-  image.point_sets = {PointLayer{"points", ring, Color{255, 0, 0}}};
-  image.curves = {PolylineLayer{"circle", ring, true}};
+  image.point_sets = {testing::points_layer("points", ring)};
+  image.point_sets[0].color = Color{255, 0, 0};
+  image.curves = {testing::curve_layer("circle", ring, true)};
   return image;
 }
 

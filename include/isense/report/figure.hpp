@@ -49,7 +49,7 @@ struct AxisRange {
 };
 
 /// What every figure has. Size is in pixels for PNG and in points (the SVG viewBox
-/// units) for SVG; text and line widths scale with the smaller dimension.
+/// units) for SVG; text, ticks and line widths grow with width + height.
 struct Figure {
   int width_px = 800;   ///< 100 … 10000
   int height_px = 600;  ///< 100 … 10000

@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# scripts/run-bench.sh BUILD_DIR
+# Runs every benchmark program next to its peer on the same inputs and writes
+# BUILD_DIR/bench/results.json (fields: bench/combine_results.py), then prints a table
+# of our median, the peer's median, ratio = peer/ours, the target and whether it is met.
+#
+# Conventions: to add a family, build its program and add one line to REGISTRY below.
+#  * A program is a Google Benchmark executable BUILD_DIR/bench/<program> (made with
+#    isense_add_bench in bench/*.cmake). Its benchmark names are the family names used in
+#    results.json (e.g. edt-525-1pct, har-knn-pfold) and contain no "/". One thread.
+#  * Programs and peers get this environment:
+#      ISENSE_BENCH_INPUTS=BUILD_DIR/bench/inputs    shared inputs: the program writes
+#                                                    them if missing, the peer reads them
+#      ISENSE_BENCH_OUTPUTS=BUILD_DIR/bench/outputs  our outputs, for the peer's checks
+#      ISENSE_BENCH_REPETITIONS=N                    repetitions; medians are reported
+#      ISENSE_THREADS=1, OMP/OPENBLAS/MKL_NUM_THREADS=1
+#  * A peer is a script run with $PEER_PYTHON (default /usr/bin/python3, Debian's, which
+#    has numpy, scipy and sklearn) after its program. It prints on stdout a JSON list
+#      [{"benchmark": NAME, "peer": "library version", "peer_seconds": MEDIAN, ...}]
+#    Extra fields (agree, accuracy, ...) are copied into results.json. A non-zero exit
+#    means a failed check (e.g. results disagree): reported, and this script exits 1.
+#  * Targets: comma-separated "GLOB:ratio>=X" (peer/ours) or "GLOB:seconds<=X" (ours).
+# Environment knobs: ISENSE_BENCH_REPETITIONS (default 5), PEER_PYTHON,
+# ISENSE_BENCH_FILTER (a --benchmark_filter regex passed to every program).
+set -uo pipefail
+
+REGISTRY=(
+  # program                  | peer script (or -)       | targets
+  "edt_benchmark             | bench/peers/edt_scipy.py | edt-*:ratio>=1.0"
+  "error_criterion_benchmark | -                        | error-criterion-1e5:seconds<=0.1"
+)
+
+BUILD=${1:?usage: scripts/run-bench.sh BUILD_DIR}
+ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+BUILD=$(cd "$BUILD" && pwd) || exit 1
+BENCH=$BUILD/bench
+RAW=$BENCH/raw
+PEER_PYTHON=${PEER_PYTHON:-/usr/bin/python3}
+export ISENSE_BENCH_INPUTS=$BENCH/inputs ISENSE_BENCH_OUTPUTS=$BENCH/outputs
+export ISENSE_BENCH_REPETITIONS=${ISENSE_BENCH_REPETITIONS:-5}
+export ISENSE_THREADS=1 OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
+mkdir -p "$RAW" "$ISENSE_BENCH_INPUTS" "$ISENSE_BENCH_OUTPUTS"
+
+trim() { local s=$1; s=${s#"${s%%[![:space:]]*}"}; echo "${s%"${s##*[![:space:]]}"}"; }
+
+status=0
+ours=() peers=() targets=()
+for line in "${REGISTRY[@]}"; do
+  IFS='|' read -r program peer target_list <<<"$line"
+  program=$(trim "$program") peer=$(trim "$peer") target_list=$(trim "$target_list")
+  exe=$BENCH/$program
+  if [[ ! -x $exe ]]; then
+    echo "run-bench: $program is not built ($exe); skipped" >&2
+    status=1
+    continue
+  fi
+  echo "run-bench: $program" >&2
+  out=$RAW/$program.json
+  filter=()
+  [[ -n ${ISENSE_BENCH_FILTER:-} ]] && filter=(--benchmark_filter="$ISENSE_BENCH_FILTER")
+  if "$exe" --benchmark_repetitions="$ISENSE_BENCH_REPETITIONS" \
+      --benchmark_display_aggregates_only=true "${filter[@]}" \
+      --benchmark_out="$out" --benchmark_out_format=json >&2; then
+    ours+=("$out")
+  else
+    echo "run-bench: $program failed" >&2
+    status=1
+    continue
+  fi
+  if [[ $peer != "-" ]]; then
+    echo "run-bench: peer $peer" >&2
+    peer_out=$RAW/$(basename "$peer" .py).json
+    "$PEER_PYTHON" "$ROOT/$peer" >"$peer_out"
+    rc=$?
+    if [[ $rc -ne 0 ]]; then
+      echo "run-bench: *** peer $peer exited $rc (failed check or error) ***" >&2
+      status=1
+    fi
+    [[ -s $peer_out ]] && peers+=("$peer_out")
+  fi
+  IFS=',' read -ra ts <<<"$target_list"
+  for t in "${ts[@]}"; do [[ -n $(trim "$t") ]] && targets+=(--target "$(trim "$t")"); done
+done
+
+"$PEER_PYTHON" "$ROOT/bench/combine_results.py" --out "$BENCH/results.json" \
+  --ours "${ours[@]}" --peers "${peers[@]}" "${targets[@]}" || status=1
+exit $status
