@@ -10,3 +10,5 @@ endfunction()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/core.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/har.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/har_models.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/har_pfold.cmake)

@@ -70,7 +70,7 @@ void draw_cells(plstream& pls, const ConfusionMatrixPlot& plot) {
   const double chr = detail::text_height_mm(pls);
   const double widest = 1.35 * detail::text_width_mm(pls, "100.0%");  // digits are wide
   const double fit = std::min({1.0, 0.85 * side / widest,
-                               0.8 * side / (3.0 * chr)});
+                               0.9 * side / (2.4 * chr)});
   detail::scale_text(pls, fit);
   const double line = 1.3 * chr * fit / side;  // one text line in cell units
   for (Eigen::Index r = 0; r < k; ++r) {

@@ -232,7 +232,7 @@ void draw_legend(plstream& pls, const std::vector<LegendEntry>& entries, LegendP
   PLFLT width = 0.0, height = 0.0;
   pls.lsty(1);
   pls.legend(&width, &height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, position, 0.02, 0.02,
-             0.08, 0, kInk, 1, 0, 0, static_cast<PLINT>(n), opts.data(), 1.0, 1.0, 1.8, 0.0,
+             0.08, 0, kInk, 1, 0, 0, static_cast<PLINT>(n), opts.data(), 1.0, 0.85, 2.0, 0.0,
              text_colors.data(), text_ptrs.data(), box_colors.data(), box_patterns.data(),
              box_scales.data(), box_widths.data(), line_colors.data(), line_styles.data(),
              line_widths.data(), symbol_colors.data(), symbol_scales.data(),

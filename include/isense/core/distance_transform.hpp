@@ -3,6 +3,7 @@
 /// sub-pixel sampler of it and its gradient, the snake's potential U and force ∇U of
 /// Eqs. (2.7), (2.10)–(2.11). Design notes: docs/distance_transform.md.
 #include <cstdint>
+#include <vector>
 
 #include "isense/core/grid.hpp"
 
