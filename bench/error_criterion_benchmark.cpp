@@ -34,8 +34,11 @@ void register_size(const char* name, Eigen::Index n) {
     options.threads = 1;
     double error = 0.0;
     for (auto _ : state) {
-      error = isense::core::error_criterion(p, q, options).error;
-      benchmark::DoNotOptimize(error);
+      // DoNotOptimize on a const object: with Debian's Google Benchmark 1.7.1 and GCC 12
+      // its read-write form ("+m,r") on a double left garbage in the double.
+      const isense::core::ErrorCriterionResult result = isense::core::error_criterion(p, q, options);
+      benchmark::DoNotOptimize(result);
+      error = result.error;
     }
     state.counters["error"] = error;
   })->Unit(benchmark::kMillisecond)->UseRealTime();

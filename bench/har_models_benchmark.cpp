@@ -20,9 +20,9 @@ namespace t = isense::har::testing;
 constexpr int kFolds = 10;
 
 const t::LabelledSet& synthetic_set() {
-  // 480 vectors per activity (Sec. 4.2), 30 features; spread chosen so the classifiers'
-  // accuracies fall in the thesis's range (LSM ≈ 90%).
-  static const t::LabelledSet set = t::pca_like_set(19, 480, 30, 0.12, 2011);
+  // 480 vectors per activity (Sec. 4.2), 30 features; the spread puts LSM near 99%, DTW₁
+  // near 78% and DTW₂ near 72%: harder than the real data for DTW₂ pruning.
+  static const t::LabelledSet set = t::pca_like_set(19, 480, 30, 0.3, 2011);
   return set;
 }
 

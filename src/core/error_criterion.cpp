@@ -5,15 +5,34 @@
 #include <stdexcept>
 #include <vector>
 
+#include "grid_nn.hpp"
 #include "isense/core/kdtree.hpp"
 #include "isense/core/parallel.hpp"
 
 namespace isense::core {
 namespace {
 
-double mean_nearest(const KdTree& tree, const PointSet& queries, unsigned threads) {
-  const Eigen::VectorXd sq = tree.nearest_sq_dists(queries, threads);
+double mean_nearest(const KdTree& tree, const PointSet& queries, const KdTree& query_tree, unsigned threads) {
+  const Eigen::VectorXd sq = tree.nearest_sq_dists(queries, threads, &query_tree.spatial_order());
   return sq.array().sqrt().mean();
+}
+
+/// 2-D: bucket-grid queries, about 3× faster than the k-d tree on 10⁵ points.
+double mean_nearest_2d(const detail::GridNearest2D& index, const PointSet& queries, unsigned threads) {
+  const std::size_t n = static_cast<std::size_t>(queries.rows());
+  constexpr std::size_t kChunk = 8192;
+  std::vector<double> partial((n + kChunk - 1) / kChunk, 0.0);
+  parallel_for(partial.size(), [&](std::size_t c) {
+    double sum = 0;
+    for (std::size_t i = c * kChunk; i < std::min(n, (c + 1) * kChunk); ++i) {
+      const auto r = static_cast<Eigen::Index>(i);
+      sum += std::sqrt(index.nearest_sq(queries(r, 0), queries(r, 1)));
+    }
+    partial[c] = sum;
+  }, threads);
+  double total = 0;
+  for (double v : partial) total += v;
+  return total / static_cast<double>(n);
 }
 
 /// Distance from p to segment [a, b] in 2-D or 3-D.
@@ -135,11 +154,18 @@ ErrorCriterionResult error_criterion(const PointSet& a, const PointSet& b,
     throw std::invalid_argument("error_criterion: sets A and B differ in dimension (" +
                                 std::to_string(a.cols()) + " vs " + std::to_string(b.cols()) + ")");
   ErrorCriterionResult r;
+  if (!options.polyline_b && a.cols() == 2) {
+    const detail::GridNearest2D index_a(a), index_b(b);
+    r.a_to_b = mean_nearest_2d(index_b, a, options.threads);
+    r.b_to_a = mean_nearest_2d(index_a, b, options.threads);
+    r.error = 0.5 * (r.a_to_b + r.b_to_a);
+    return r;
+  }
   const KdTree tree_a(a);
   if (!options.polyline_b) {
     const KdTree tree_b(b);
-    r.a_to_b = mean_nearest(tree_b, a, options.threads);
-    r.b_to_a = mean_nearest(tree_a, b, options.threads);
+    r.a_to_b = mean_nearest(tree_b, a, tree_a, options.threads);
+    r.b_to_a = mean_nearest(tree_a, b, tree_b, options.threads);
   } else {
     if (b.rows() < 2) throw std::invalid_argument("error_criterion: a polyline B needs at least 2 points");
     const PolylineIndex poly(b);

@@ -77,17 +77,25 @@ void KdTree::knn(const double* query, std::size_t k, std::vector<std::size_t>& i
   impl_->visit([&](const auto& tree) { tree.findNeighbors(result, query, nanoflann::SearchParams(0)); });
 }
 
-Eigen::VectorXd KdTree::nearest_sq_dists(const PointSet& queries, unsigned threads) const {
+const std::vector<std::size_t>& KdTree::spatial_order() const {
+  return impl_->visit([](const auto& tree) -> const std::vector<std::size_t>& { return tree.vAcc; });
+}
+
+Eigen::VectorXd KdTree::nearest_sq_dists(const PointSet& queries, unsigned threads,
+                                         const std::vector<std::size_t>* order) const {
   if (queries.cols() != dim())
     throw std::invalid_argument("KdTree: query dimension " + std::to_string(queries.cols()) +
                                 " differs from tree dimension " + std::to_string(dim()));
   Eigen::VectorXd out(queries.rows());
   const std::size_t n = static_cast<std::size_t>(queries.rows());
+  if (order && order->size() != n) throw std::invalid_argument("KdTree: query order has the wrong length");
   constexpr std::size_t kChunk = 4096;
   parallel_for((n + kChunk - 1) / kChunk, [&](std::size_t c) {
     const std::size_t end = std::min(n, (c + 1) * kChunk);
-    for (std::size_t i = c * kChunk; i < end; ++i)
-      out(static_cast<Eigen::Index>(i)) = nearest(queries.row(static_cast<Eigen::Index>(i)).data()).second;
+    for (std::size_t k = c * kChunk; k < end; ++k) {
+      const auto i = static_cast<Eigen::Index>(order ? (*order)[k] : k);
+      out(i) = nearest(queries.row(i).data()).second;
+    }
   }, threads);
   return out;
 }

@@ -7,6 +7,7 @@ target_sources(isense PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/atomic_file.cpp
   ${CMAKE_CURRENT_LIST_DIR}/csv.cpp
   ${CMAKE_CURRENT_LIST_DIR}/kdtree.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/grid_nn.cpp
   ${CMAKE_CURRENT_LIST_DIR}/error_criterion.cpp
   ${CMAKE_CURRENT_LIST_DIR}/data_dir.cpp
 )

@@ -40,14 +40,18 @@ void ClassifierOptions::Validate() const {
 
 Eigen::VectorXi Classifier::predict(const Eigen::MatrixXd& X) const {
   const Eigen::MatrixXd s = scores(X);
-  Eigen::VectorXi labels(s.rows());
-  for (Eigen::Index r = 0; r < s.rows(); ++r) {
-    // First maximum; NaN scores never win; a row of NaNs is "unclassified".
-    int best = -1;
-    for (Eigen::Index c = 0; c < s.cols(); ++c)
-      if (!std::isnan(s(r, c)) && (best < 0 || s(r, c) > s(r, best))) best = static_cast<int>(c);
-    labels[r] = best;
-  }
+  // First maximum of each row; NaN never wins; a row of NaNs is "unclassified" (-1).
+  // Column by column: s is column-major, and feature selection calls this very often.
+  Eigen::VectorXi labels = Eigen::VectorXi::Constant(s.rows(), -1);
+  Eigen::VectorXd best(s.rows());
+  for (Eigen::Index c = 0; c < s.cols(); ++c)
+    for (Eigen::Index r = 0; r < s.rows(); ++r) {
+      const double v = s(r, c);
+      if (labels[r] < 0 ? !std::isnan(v) : v > best[r]) {
+        labels[r] = static_cast<int>(c);
+        best[r] = v;
+      }
+    }
   return labels;
 }
 

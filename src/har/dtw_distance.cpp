@@ -14,15 +14,14 @@ namespace detail {
 // Cells outside the band are +∞, so each cell is fl(cost + min of the three neighbours),
 // exactly the naive recursion. Row minima never decrease (every cell adds a cost ≥ 0 to a
 // cell of the previous row or to its left neighbour), so abandoning on them is exact.
-double dtw_kernel(const double* a, const double* b, int n, int w, double abandon,
-                  const double* tail, double* buf) {
+double dtw_kernel(const double* a, const double* b, int n, int w, double abandon, double* buf) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   double* prev = buf;
   double* cur = buf + n + 1;
   std::fill(cur, cur + n + 1, inf);
   cur[1] = std::abs(a[0] - b[0]);
   for (int j = 1; j <= w; ++j) cur[j + 1] = std::abs(a[0] - b[j]) + cur[j];
-  if (cur[1] + (tail ? tail[0] : 0.0) > abandon) return inf;
+  if (cur[1] > abandon) return inf;
   for (int i = 1; i < n; ++i) {
     std::swap(prev, cur);
     const int lo = std::max(0, i - w), hi = std::min(n - 1, i + w);
@@ -36,7 +35,7 @@ double dtw_kernel(const double* a, const double* b, int n, int w, double abandon
       cur[j + 1] = left;
       row_min = std::min(row_min, left);
     }
-    if (row_min + (tail ? tail[i] : 0.0) > abandon) return inf;
+    if (row_min > abandon) return inf;
   }
   return cur[n];
 }
@@ -93,10 +92,10 @@ double dtw_distance(const double* a, const double* b, int n, int window, double 
   const int w = detail::dtw_band(n, window);
   if (n <= kStackLength) {
     double buf[2 * (kStackLength + 1)];
-    return detail::dtw_kernel(a, b, n, w, abandon_above, nullptr, buf);
+    return detail::dtw_kernel(a, b, n, w, abandon_above, buf);
   }
   std::vector<double> buf(2 * (static_cast<std::size_t>(n) + 1));
-  return detail::dtw_kernel(a, b, n, w, abandon_above, nullptr, buf.data());
+  return detail::dtw_kernel(a, b, n, w, abandon_above, buf.data());
 }
 
 }  // namespace isense::har

@@ -14,36 +14,14 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kSeeds = 8;  ///< smallest-L1 candidates evaluated first (L1 ≥ DTW)
 
-/// For each x of sorted `a`, the distance to its nearest value in sorted `b`; written to
-/// out[perm[t]] (perm = nullptr: out[t]). Returns the sum.
-double nearest_values(const double* a, const int* perm, const double* b, int n, double* out) {
-  double sum = 0.0;
-  int j = 0;
-  for (int t = 0; t < n; ++t) {
-    const double x = a[t];
-    while (j + 1 < n && b[j + 1] <= x) ++j;
-    double d = std::abs(x - b[j]);
-    if (j + 1 < n) d = std::min(d, b[j + 1] - x);
-    if (out) out[perm ? perm[t] : t] = d;
-    sum += d;
-  }
-  return sum;
-}
-
 }  // namespace
 
-/// Per-query data and scratch (one per thread): the query's envelope and sorted values,
-/// and the batch of candidates waiting for the lane-parallel DP with their row tails.
+/// Per-query data and scratch (one per thread): the query's envelope and the batch of
+/// candidates waiting for the lane-parallel DP.
 struct DtwIndex::Query {
-  Query(const double* q_, int n)
-      : q(q_), upper(std::size_t(n)), lower(std::size_t(n)), sorted(q_, q_ + n),
-        perm(std::size_t(n)), row_lb(std::size_t(n)),
-        tails(std::size_t(n) * detail::kDtwLanes) {}
+  Query(const double* q_, int n) : q(q_), upper(std::size_t(n)), lower(std::size_t(n)) {}
   const double* q;
-  std::vector<double> upper, lower, sorted;
-  std::vector<int> perm;
-  std::vector<double> row_lb;
-  std::vector<double> tails;  ///< n × kDtwLanes: lane l's tail[i] at i·kDtwLanes + l
+  std::vector<double> upper, lower;
   int pending[detail::kDtwLanes] = {};
   int count = 0;
 };
@@ -52,15 +30,16 @@ DtwIndex::DtwIndex(const Eigen::MatrixXd& X, const Eigen::VectorXi& labels, int 
                    int window)
     : n_(static_cast<int>(X.cols())), w_(detail::dtw_band(n_, window)),
       num_classes_(num_classes), size_(static_cast<int>(X.rows())),
-      seq_(std::size_t(size_) * std::size_t(n_)), upper_(seq_.size()), lower_(seq_.size()),
-      sorted_(seq_.size()), label_(labels.data(), labels.data() + labels.size()) {
+      seq_(std::size_t(size_) * std::size_t(n_)),
+      label_(labels.data(), labels.data() + labels.size()) {
+  if (banded()) {
+    upper_.resize(seq_.size());
+    lower_.resize(seq_.size());
+  }
   for (int j = 0; j < size_; ++j) {
-    double* s = &seq_[std::size_t(j) * std::size_t(n_)];
-    for (int i = 0; i < n_; ++i) s[i] = X(j, i);
-    detail::dtw_envelope(s, n_, w_, &upper_[std::size_t(j) * n_], &lower_[std::size_t(j) * n_]);
-    double* o = &sorted_[std::size_t(j) * std::size_t(n_)];
-    std::copy(s, s + n_, o);
-    std::sort(o, o + n_);
+    const std::size_t off = std::size_t(j) * std::size_t(n_);
+    for (int i = 0; i < n_; ++i) seq_[off + std::size_t(i)] = X(j, i);
+    if (banded()) detail::dtw_envelope(&seq_[off], n_, w_, &upper_[off], &lower_[off]);
   }
 }
 
@@ -72,28 +51,18 @@ double DtwIndex::threshold(const double* best, int j, bool per_class) const {
   return best[per_class ? label_[std::size_t(j)] : 0] * slack;
 }
 
-// The cascade, cheapest first; a candidate is dropped when a lower bound exceeds its
-// group's best distance so far, else it joins the batch for the DP.
+// The cascade: a candidate is dropped when a lower bound exceeds its group's best distance
+// so far, else it joins the batch for the DP. LB_Keogh is used only with a band: without
+// one the envelopes are the sequences' ranges, and on features scaled to [0, 1] the bound
+// is almost always 0 (measured: it pruned nothing and cost 7% of the search).
 void DtwIndex::consider(Query& q, int j, bool per_class, double* best, int* arg) const {
   const double thr = threshold(best, j, per_class);
   const double* s = seq(j);
   if (detail::lb_kim(q.q, s, n_, w_) > thr) return;
-  if (detail::lb_keogh(s, q.upper.data(), q.lower.data(), n_) > thr) return;  // columns
-  const std::size_t off = std::size_t(j) * std::size_t(n_);
-  // Rows: q_i is matched within its band, so it pays at least the distance to s's band
-  // envelope and at least the distance to the nearest value of s.
-  nearest_values(q.sorted.data(), q.perm.data(), &sorted_[off], n_, q.row_lb.data());
-  double rows = 0.0;
-  for (int i = 0; i < n_; ++i) {
-    const double env = std::max({q.q[i] - upper_[off + i], lower_[off + i] - q.q[i], 0.0});
-    q.row_lb[std::size_t(i)] = std::max(q.row_lb[std::size_t(i)], env);
-    rows += q.row_lb[std::size_t(i)];
-  }
-  if (rows > thr) return;
-  double acc = 0.0;
-  for (int i = n_ - 1; i >= 0; --i) {
-    q.tails[std::size_t(i) * detail::kDtwLanes + std::size_t(q.count)] = acc;
-    acc += q.row_lb[std::size_t(i)];
+  if (banded()) {
+    const std::size_t off = std::size_t(j) * std::size_t(n_);
+    if (detail::lb_keogh(s, q.upper.data(), q.lower.data(), n_) > thr) return;
+    if (detail::lb_keogh(q.q, &upper_[off], &lower_[off], n_) > thr) return;
   }
   q.pending[q.count++] = j;
   if (q.count == detail::kDtwLanes) flush(q, per_class, best, arg);
@@ -107,10 +76,8 @@ void DtwIndex::flush(Query& q, bool per_class, double* best, int* arg) const {
     const bool used = l < q.count;
     b[l] = seq(q.pending[used ? l : 0]);
     abandon[l] = used ? threshold(best, q.pending[l], per_class) : -1.0;  // −1: dies at once
-    if (!used)
-      for (int i = 0; i < n_; ++i) q.tails[std::size_t(i) * detail::kDtwLanes + std::size_t(l)] = 0.0;
   }
-  detail::dtw_kernel_batch(q.q, b, n_, w_, abandon, q.tails.data(), d);
+  detail::dtw_kernel_batch(q.q, b, n_, w_, abandon, d);
   for (int l = 0; l < q.count; ++l) {
     if (d[l] == kInf) continue;  // abandoned: cannot beat the threshold
     const int j = q.pending[l];
@@ -132,10 +99,7 @@ void DtwIndex::search(const double* qp, bool per_class, double* best, int* arg) 
   std::fill(best, best + groups, kInf);
   std::fill(arg, arg + groups, -1);
   Query q(qp, n_);
-  detail::dtw_envelope(qp, n_, w_, q.upper.data(), q.lower.data());
-  std::iota(q.perm.begin(), q.perm.end(), 0);
-  std::sort(q.perm.begin(), q.perm.end(), [&](int a, int b) { return qp[a] < qp[b]; });
-  for (int t = 0; t < n_; ++t) q.sorted[std::size_t(t)] = qp[q.perm[std::size_t(t)]];
+  if (banded()) detail::dtw_envelope(qp, n_, w_, q.upper.data(), q.lower.data());
 
   // Seeds: the candidates nearest in L1 (an upper bound on DTW) make the thresholds small
   // before the full pass.

@@ -24,8 +24,10 @@ class DtwIndex {
   void consider(Query& q, int j, bool per_class, double* best, int* arg) const;
   void flush(Query& q, bool per_class, double* best, int* arg) const;
   const double* seq(int j) const { return &seq_[std::size_t(j) * std::size_t(n_)]; }
+  bool banded() const { return w_ < n_ - 1; }
   int n_, w_, num_classes_, size_;
-  std::vector<double> seq_, upper_, lower_, sorted_;  ///< size × n, row-major
+  std::vector<double> seq_;            ///< size × n, row-major
+  std::vector<double> upper_, lower_;  ///< band envelopes (only with a band)
   std::vector<int> label_;
 };
 

@@ -60,20 +60,24 @@ Knn::Neighbours Knn::neighbours(const Eigen::MatrixXd& X) const {
     const Eigen::MatrixXd Q = X.middleRows(begin, end - begin);
     Eigen::MatrixXd G(n, Q.rows());
     G.noalias() = train_ * Q.transpose();
-    std::vector<double> approx(static_cast<std::size_t>(n)), scratch;
+    std::vector<double> kth(static_cast<std::size_t>(k));
     std::vector<std::pair<double, Eigen::Index>> cand;
     for (Eigen::Index r = 0; r < Q.rows(); ++r) {
+      // Ranking by |t|² − 2 q·t (|q|² is common to all candidates).
+      const double* g = G.col(r).data();
+      std::fill(kth.begin(), kth.end(), std::numeric_limits<double>::infinity());
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const double v = train_sq_[j] - 2.0 * g[j];
+        if (v >= kth.back()) continue;
+        auto pos = std::upper_bound(kth.begin(), kth.end() - 1, v);
+        std::move_backward(pos, kth.end() - 1, kth.end());
+        *pos = v;
+      }
       const double q_sq = Q.row(r).squaredNorm();
-      for (Eigen::Index j = 0; j < n; ++j)
-        approx[static_cast<std::size_t>(j)] = q_sq + train_sq_[j] - 2.0 * G(j, r);
-      scratch = approx;
-      std::nth_element(scratch.begin(), scratch.begin() + (k - 1), scratch.end());
-      const double cutoff = scratch[static_cast<std::size_t>(k - 1)] +
-                            2.0 * gamma * (q_sq + max_train_sq_);
+      const double cutoff = kth.back() + 2.0 * gamma * (q_sq + max_train_sq_);
       cand.clear();
       for (Eigen::Index j = 0; j < n; ++j)
-        if (approx[static_cast<std::size_t>(j)] <= cutoff)
-          cand.emplace_back(exact_sq_dist(Q, r, train_, j), j);
+        if (train_sq_[j] - 2.0 * g[j] <= cutoff) cand.emplace_back(exact_sq_dist(Q, r, train_, j), j);
       std::partial_sort(cand.begin(), cand.begin() + k, cand.end());
       for (Eigen::Index m = 0; m < k; ++m) {
         out.index(begin + r, m) = static_cast<int>(cand[static_cast<std::size_t>(m)].second);

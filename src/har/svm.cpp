@@ -151,7 +151,7 @@ Eigen::MatrixXd Svm::scores(const Eigen::MatrixXd& X) const {
       } else {
         for (int k = 0; k < classes_; ++k) {
           const auto kk = static_cast<std::size_t>(k);
-          double v = -std::numeric_limits<double>::infinity();
+          double v = std::numeric_limits<double>::lowest();  // as the other classifiers
           if (models_->present[kk]) {
             svm_predict_values(models_->binary[kk].view(), x.data(), &v);
             v *= models_->sign[kk];

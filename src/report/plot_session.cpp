@@ -181,11 +181,10 @@ Format format_for(const fs::path& path) {
 void render_to_file(const fs::path& path, const Figure& figure,
                     const std::function<void(plstream&)>& draw) {
   const Format format = format_for(path);
-  if (path.filename().empty()) throw std::invalid_argument("path: names no file");
   std::lock_guard<std::mutex> lock(g_plplot_mutex);
   if (!device_available(device_name(format))) {
     throw std::runtime_error(std::string("report: the PLplot driver '") + device_name(format) +
-                             "' is not installed (Debian: plplot-driver-cairo for PNG)");
+                             "' is not installed (Debian package plplot-driver-cairo)");
   }
   create_parent_directories(path);
   TemporaryGuard temporary{temporary_sibling(path)};

@@ -93,6 +93,27 @@ TEST(ErrorCriterion, MatchesBruteForceIn2DAnd3D) {
   }
 }
 
+TEST(ErrorCriterion, MatchesBruteForceOnDegenerateAndClusteredSets) {
+  // The 2-D bucket grid's hard cases: points on a line (degenerate box), coincident
+  // points, far outliers (queries beyond the ring limit use the k-d tree fallback).
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  PointSet line(400, 2), cluster(300, 2), same = PointSet::Constant(50, 2, 0.25);
+  for (int i = 0; i < 400; ++i) line(i, 0) = u(rng), line(i, 1) = 0.5;
+  for (int i = 0; i < 300; ++i) {
+    const bool far = i % 50 == 0;
+    cluster(i, 0) = far ? 1e4 * u(rng) : 0.01 * u(rng);
+    cluster(i, 1) = far ? -1e4 * u(rng) : 0.01 * u(rng);
+  }
+  const std::vector<const PointSet*> sets = {&line, &cluster, &same};
+  for (const PointSet* a : sets)
+    for (const PointSet* b : sets) {
+      const auto r = error_criterion(*a, *b);
+      EXPECT_NEAR(r.a_to_b, brute_directed(*a, *b), 1e-9 * (1 + r.a_to_b));
+      EXPECT_NEAR(r.b_to_a, brute_directed(*b, *a), 1e-9 * (1 + r.b_to_a));
+    }
+}
+
 TEST(ErrorCriterion, PolylineDistancesGoToSegmentsNotVertices) {
   // Unit square as a closed polyline; A = its centre: A→B = 0.5 (to the edge midpoints,
   // not 0.5·√2 to the corners).

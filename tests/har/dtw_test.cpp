@@ -171,3 +171,43 @@ TEST(Dtw1, NearestClassMeanUnderDtw) {
 
 }  // namespace
 }  // namespace isense::har
+
+namespace isense::har {
+namespace {
+
+TEST(DtwBatch, EveryInstructionSetGivesTheScalarBits) {
+  testing::Normal rng(41);
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 1 + trial % 70;  // past the kernel's stack buffer (64)
+    const int w = detail::dtw_band(n, trial % 3 == 0 ? -1 : trial % (n + 1));
+    const auto a = random_sequence(rng, n, trial % 2 == 0);
+    std::vector<std::vector<double>> b;
+    const double* ptr[detail::kDtwLanes];
+    double abandon[detail::kDtwLanes], scalar[detail::kDtwLanes], buf[2 * 71];
+    for (int l = 0; l < detail::kDtwLanes; ++l) b.push_back(random_sequence(rng, n, trial % 2 == 0));
+    for (int l = 0; l < detail::kDtwLanes; ++l) {
+      ptr[l] = b[std::size_t(l)].data();
+      const double d = testing::naive_dtw(a, b[std::size_t(l)], w);
+      abandon[l] = l % 3 == 0 ? inf : d * (0.6 + 0.2 * (l % 4));  // some lanes abandon
+      scalar[l] = detail::dtw_kernel(a.data(), ptr[l], n, w, abandon[l], buf);
+      ASSERT_TRUE(scalar[l] == d || (scalar[l] == inf && d > abandon[l]));
+    }
+    for (int variant = 0; variant < 3; ++variant) {
+      double out[detail::kDtwLanes];
+      if (!detail::dtw_kernel_batch_variant(variant, a.data(), ptr, n, w, abandon, out)) continue;
+      for (int l = 0; l < detail::kDtwLanes; ++l) {
+        const double d = testing::naive_dtw(a, b[std::size_t(l)], w);
+        // A lane is exact unless it was abandoned (then its distance exceeds the limit).
+        ASSERT_TRUE(out[l] == d || (out[l] == inf && d > abandon[l]))
+            << "variant " << variant << " n " << n << " lane " << l;
+        if (abandon[l] == inf) {
+          ASSERT_EQ(out[l], scalar[l]);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace isense::har

@@ -65,12 +65,13 @@ const Features& features_1170() {
   return f;
 }
 
-/// PCA to 30 then [0,1] rescaling (as the pipeline does); one 10-fold split: 8,208 / 912.
+/// PCA to 30, optionally rescaled to [0,1] (as the pipeline does); one 10-fold split:
+/// 8,208 / 912.
 struct Split {
   Eigen::MatrixXd train, test;
   Eigen::VectorXi y_train, y_test;
 };
-Split pca30_split() {
+Split pca30_split(bool rescale) {
   const auto& f = features_1170();
   const auto t0 = std::chrono::steady_clock::now();
   Pca pca;
@@ -78,9 +79,11 @@ Split pca30_split() {
   std::printf("[timing] PCA %lld x %lld -> 30 (%s data): %.2f s\n", static_cast<long long>(f.X.rows()),
               static_cast<long long>(f.X.cols()), f.real ? "real" : "synthetic", seconds_since(t0));
   Eigen::MatrixXd Z = pca.transform(f.X);
-  MinMaxScaler s;
-  s.fit(Z);
-  Z = s.transform(Z);
+  if (rescale) {
+    MinMaxScaler s;
+    s.fit(Z);
+    Z = s.transform(Z);
+  }
   Split sp;
   std::vector<int> tr, te;
   for (int i = 0; i < Z.rows(); ++i) (i % 10 == 3 ? te : tr).push_back(i);
@@ -95,8 +98,9 @@ double accuracy(const Eigen::VectorXi& p, const Eigen::VectorXi& y) {
   return static_cast<double>((p.array() == y.array()).count()) / static_cast<double>(y.size());
 }
 
-TEST(LearnTiming, DISABLED_SvmAndAnnOnPca30) {
-  const Split sp = pca30_split();
+void svm_and_ann(bool rescale) {
+  std::printf("[timing] PCA outputs %s\n", rescale ? "rescaled to [0,1]" : "as they are");
+  const Split sp = pca30_split(rescale);
   for (const bool ovo : {false, true}) {
     ClassifierOptions o;
     o.svm_one_vs_one = ovo;
@@ -125,6 +129,11 @@ TEST(LearnTiming, DISABLED_SvmAndAnnOnPca30) {
                 seed, s.epochs, to_string(s.termination), s.final_error, s.seconds, 1e3 * s.seconds / s.epochs,
                 100 * accuracy(p, sp.y_test), static_cast<long long>((p.array() == -1).count()));
   }
+}
+
+TEST(LearnTiming, DISABLED_SvmAndAnnOnPca30) {
+  svm_and_ann(true);
+  svm_and_ann(false);
 }
 
 TEST(LearnTiming, DISABLED_ForwardSelectionOf10WithLsmOn1170) {

@@ -179,13 +179,13 @@ TEST(Svm, OneVsOneVotesAndPredictionsAreLibsvms) {
   }
 }
 
-TEST(Svm, ClassAbsentFromTrainingScoresMinusInfinity) {
+TEST(Svm, ClassAbsentFromTrainingScoresLowest) {
   auto train = blobs(3, 20, 3, 4.0, 0.4, 10);
   Svm svm(svm_options(false));
   svm.fit(train.X, train.y, 5);  // classes 3 and 4 never appear
   EXPECT_EQ(svm.num_classes(), 5);
   const Eigen::MatrixXd s = svm.scores(train.X);
-  EXPECT_TRUE((s.col(3).array() == -std::numeric_limits<double>::infinity()).all());
+  EXPECT_TRUE((s.col(3).array() == std::numeric_limits<double>::lowest()).all());
   EXPECT_TRUE((svm.predict(train.X).array() < 3).all());
   EXPECT_EQ(svm.training_summary().support_vectors[4], 0);
   std::istringstream in(saved(svm));

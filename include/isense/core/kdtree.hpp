@@ -22,8 +22,13 @@ class KdTree {
   /// Indices of the k nearest points, nearest first, with squared distances.
   void knn(const double* query, std::size_t k, std::vector<std::size_t>& indices,
            std::vector<double>& sq_dists) const;
-  /// Squared nearest distance of every row of `queries` (same dimension).
-  Eigen::VectorXd nearest_sq_dists(const PointSet& queries, unsigned threads = 1) const;
+  /// Squared nearest distance of every row of `queries` (same dimension). Queries run in
+  /// `order` when given (e.g. another tree's spatial_order()): neighbouring queries then
+  /// walk the same tree nodes, which is about twice as fast as a random order.
+  Eigen::VectorXd nearest_sq_dists(const PointSet& queries, unsigned threads = 1,
+                                   const std::vector<std::size_t>* order = nullptr) const;
+  /// The tree's permutation of the point indices: points in leaf order, spatially coherent.
+  const std::vector<std::size_t>& spatial_order() const;
 
  private:
   struct Impl;

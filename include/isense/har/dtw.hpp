@@ -43,11 +43,12 @@ class Dtw1 final : public Classifier {
 class DtwIndex;  // private: training sequences with their lower-bound data
 
 /// DTW₂: 1-nearest neighbour under DTW over all training vectors (ties: smaller class
-/// index). predict() searches with lower bounds (LB_Kim, LB_Keogh both ways, a
-/// nearest-value bound), the most promising candidates (smallest L1 distance) first and
-/// early abandoning inside the DP, in parallel over test vectors; the answer equals brute
-/// force. scores() = −(the distance to each class's nearest training vector), computed
-/// with one pruning threshold per class (slower than predict(); use it for ROC only).
+/// index). predict() evaluates the 8 training vectors nearest in L1 (an upper bound on
+/// DTW) first, prunes the rest with LB_Kim (and LB_Keogh both ways when a band is set),
+/// and runs the DP 16 candidates at a time (SIMD lanes, early abandoning), in parallel over
+/// test vectors; the answer equals brute force. scores() = −(the distance to each class's
+/// nearest training vector), found with one pruning threshold per class (slower than
+/// predict(); use it for ROC). See docs/har_classifiers.md.
 class Dtw2 final : public Classifier {
  public:
   explicit Dtw2(const ClassifierOptions& options = {});

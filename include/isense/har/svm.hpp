@@ -22,7 +22,8 @@ struct SvmTrainingSummary {
 /// Default (thesis): one versus the rest, c binary problems "class k (+1) vs the others (−1)"
 /// trained in parallel; scores(x)_k = the decision value f_k(x) of problem k (LIBSVM's
 /// svm_predict_values, sign set so that positive means class k); predict = arg max f_k.
-/// A class absent from the training set scores −∞.
+/// A class absent from the training set scores numeric_limits<double>::lowest(), as in the
+/// other classifiers, and is never predicted.
 /// options.svm_one_vs_one: LIBSVM's own multiclass (one versus one, c(c−1)/2 problems,
 /// majority vote); scores(x)_k = the votes of class k; predict = LIBSVM's svm_predict
 /// (most votes, ties to the class that appeared first in the training labels).
