@@ -253,6 +253,12 @@ void add_reproduce(CLI::App* har, Context& ctx) {
   cmd->add_option("--repeats", opt->repeats, "Repetitions of RRSS and P-fold")->capture_default_str();
   cmd->add_option("--expensive-repeats", opt->expensive_repeats,
                   "Repetitions for SVM, DTW2, ANN and strict mode (their cost dominates)")->capture_default_str();
+  cmd->add_option("--sensor-classifiers", opt->sensor_classifiers, "Classifiers of Table 4.13")
+      ->delimiter(',')->check(CLI::IsMember(har::classifier_names()));
+  cmd->add_option("--subject-classifiers", opt->subject_classifiers, "Classifiers of Tables 4.14-4.15")
+      ->delimiter(',')->check(CLI::IsMember(har::classifier_names()));
+  cmd->add_option("--experiment-repeats", opt->experiment_repeats, "P-fold runs per cell of Tables 4.10-4.15")
+      ->capture_default_str();
   cmd->add_option("--only", opt->only, "Comma list of sections: table42,confusion,roc,timing,sensors,subjects,sffs,pca")
       ->delimiter(',');
   on_run(cmd, ctx, [data, opt, out, &ctx] {

@@ -46,6 +46,44 @@ Mode parse_mode(const std::string& name) {
 
 std::string mode_name(Mode mode) { return mode == Mode::Thesis ? "thesis" : "strict"; }
 
+PreparedFolds prepare_strict_folds(const Eigen::MatrixXd& raw, const Eigen::VectorXi& labels,
+                                   const std::vector<int>& subjects, const EvaluationOptions& options) {
+  const auto kind = options.pipeline.reduce.kind;
+  if (kind == ReduceSpec::Kind::Sffs || kind == ReduceSpec::Kind::Sbfs)
+    throw std::invalid_argument("prepare_strict_folds: feature selection depends on the classifier");
+  PreparedFolds p;
+  p.cv = options.cv;
+  p.reduce = options.pipeline.reduce.str();
+  const std::vector<int> activity(labels.data(), labels.data() + labels.size());
+  p.reps = make_folds(activity, subjects, options.cv);
+  std::vector<std::pair<int, int>> tasks;
+  p.data.resize(p.reps.size());
+  for (std::size_t r = 0; r < p.reps.size(); ++r) {
+    p.data[r].resize(p.reps[r].size());
+    for (std::size_t f = 0; f < p.reps[r].size(); ++f) tasks.emplace_back(static_cast<int>(r), static_cast<int>(f));
+  }
+  std::unique_ptr<core::Progress> progress;
+  if (options.progress) progress = std::make_unique<core::Progress>("strict folds " + cv_name(options.cv.scheme), tasks.size());
+  std::vector<double> secs(tasks.size());
+  core::parallel_for(tasks.size(), [&](std::size_t t) {
+    const auto [r, f] = tasks[t];
+    const Fold& fold = p.reps[static_cast<std::size_t>(r)][static_cast<std::size_t>(f)];
+    const auto t0 = Clock::now();
+    PipelineOptions popt = options.pipeline;
+    popt.threads = 1;
+    FeaturePipeline pipe(popt);
+    const Eigen::MatrixXd raw_train = rows_of(raw, fold.train);
+    pipe.fit(raw_train);
+    auto& slot = p.data[static_cast<std::size_t>(r)][static_cast<std::size_t>(f)];
+    slot.first = pipe.transform(raw_train);
+    slot.second = pipe.transform(rows_of(raw, fold.test));
+    secs[t] = seconds_since(t0);
+    if (progress) progress->advance();
+  }, options.threads);
+  p.pipeline_seconds_per_fold = std::accumulate(secs.begin(), secs.end(), 0.0) / static_cast<double>(std::max<std::size_t>(1, secs.size()));
+  return p;
+}
+
 EvaluationResult evaluate(const Eigen::MatrixXd& raw, const Eigen::VectorXi& labels,
                           const std::vector<int>& subjects, int num_classes,
                           const std::string& classifier, const EvaluationOptions& options) {
@@ -56,8 +94,13 @@ EvaluationResult evaluate(const Eigen::MatrixXd& raw, const Eigen::VectorXi& lab
     throw std::invalid_argument("evaluate: label out of range");
   options.classifier.Validate();
 
+  const PreparedFolds* prepared = options.mode == Mode::Strict ? options.prepared : nullptr;
+  if (prepared && (prepared->cv.scheme != options.cv.scheme || prepared->cv.seed != options.cv.seed ||
+                   (options.cv.scheme != CvScheme::L1O && prepared->cv.repeats != options.cv.repeats) ||
+                   prepared->cv.folds != options.cv.folds || prepared->reduce != options.pipeline.reduce.str()))
+    throw std::invalid_argument("evaluate: prepared folds do not match the cross-validation options");
   const std::vector<int> activity(labels.data(), labels.data() + labels.size());
-  const std::vector<Repetition> reps = make_folds(activity, subjects, options.cv);
+  const std::vector<Repetition> reps = prepared ? prepared->reps : make_folds(activity, subjects, options.cv);
 
   ClassifierOptions copt = options.classifier;
   const unsigned workers = options.threads ? options.threads : core::default_threads();
@@ -89,6 +132,11 @@ EvaluationResult evaluate(const Eigen::MatrixXd& raw, const Eigen::VectorXi& lab
     if (global) {
       train = rows_of(global_features, fold.train);
       test = rows_of(global_features, fold.test);
+    } else if (prepared) {
+      const auto& slot = prepared->data[static_cast<std::size_t>(tasks[t].first)][static_cast<std::size_t>(tasks[t].second)];
+      train = slot.first;
+      test = slot.second;
+      out.pipeline_seconds = prepared->pipeline_seconds_per_fold;
     } else {
       const auto t0 = Clock::now();
       PipelineOptions popt = options.pipeline;

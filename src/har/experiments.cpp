@@ -3,10 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "isense/core/parallel.hpp"
 #include "isense/core/progress.hpp"
 #include "isense/har/feature_selection.hpp"
 #include "isense/har/features.hpp"
@@ -49,6 +51,27 @@ EvaluationOptions base_options(const ExperimentOptions& o, CvScheme cv, const st
   return e;
 }
 
+/// Thesis mode fits normalization and PCA once on the subset's rows; every classifier and
+/// scheme then runs on those features (evaluated with reduce "none": the [0,1] rescaling
+/// of already-rescaled features fitted on the same rows is the identity).
+Eigen::MatrixXd thesis_features(const Eigen::MatrixXd& raw, int dim) {
+  PipelineOptions p;
+  p.reduce.kind = ReduceSpec::Kind::Pca;
+  p.reduce.dim = std::min<int>(dim, static_cast<int>(raw.cols()));
+  p.threads = 1;
+  FeaturePipeline pipe(p);
+  pipe.fit(raw);
+  return pipe.transform(raw);
+}
+
+EvaluationOptions on_features(const ExperimentOptions& o, CvScheme cv) {
+  EvaluationOptions e = base_options(o, cv, "none");
+  e.mode = Mode::Thesis;
+  e.pipeline.rescale_reduced = false;
+  e.threads = 1;  // callers run subsets in parallel
+  return e;
+}
+
 std::vector<std::string> or_default(const std::vector<std::string>& given, std::vector<std::string> fallback) {
   return given.empty() ? fallback : given;
 }
@@ -67,26 +90,32 @@ ExperimentTable sensors(const Eigen::MatrixXd& raw, const Eigen::VectorXi& y, co
   const std::vector<std::vector<int>> subsets = {{},        {1},       {2},       {3},       {4},    {1, 2},
                                                  {3, 4},    {1, 3},    {2, 4},    {1, 4},    {2, 3}, {1, 2, 3},
                                                  {1, 2, 4}, {1, 3, 4}, {2, 3, 4}, {1, 2, 3, 4}};
-  core::Progress progress("sensors", subsets.size() * 2 * cls.size());
-  for (const auto& s : subsets) {
-    std::vector<std::string> row;
-    std::string name;
-    for (int u : s) name += (name.empty() ? "" : "+") + std::string(kUnitNames[static_cast<std::size_t>(u)]);
-    row.push_back(name.empty() ? "-" : name);
+  // Jobs: (subset, with torso); each fits its PCA once and runs every classifier.
+  std::vector<std::vector<int>> jobs;
+  for (const auto& s : subsets)
     for (int with_t = 0; with_t < 2; ++with_t) {
       std::vector<int> units = s;
       if (with_t) units.insert(units.begin(), 0);
-      for (const auto& c : cls) {
-        if (units.empty()) {
-          row.push_back("-");
-        } else {
-          const Eigen::MatrixXd x = columns_of(raw, feature_columns_for_units(units));
-          const std::string reduce = x.cols() >= 30 ? "pca:30" : "pca:" + std::to_string(x.cols());
-          row.push_back(pct(evaluate(x, y, subj, kNumActivities, c, base_options(o, CvScheme::PFold, reduce)).accuracy));
-        }
-        progress.advance();
-      }
+      jobs.push_back(units);
     }
+  std::vector<std::vector<std::string>> cells(jobs.size());
+  core::Progress progress("sensors", jobs.size());
+  core::parallel_for(jobs.size(), [&](std::size_t j) {
+    if (jobs[j].empty()) {
+      cells[j].assign(cls.size(), "-");
+    } else {
+      const Eigen::MatrixXd x = thesis_features(columns_of(raw, feature_columns_for_units(jobs[j])), 30);
+      for (const auto& c : cls)
+        cells[j].push_back(pct(evaluate(x, y, subj, kNumActivities, c, on_features(o, CvScheme::PFold)).accuracy));
+    }
+    progress.advance();
+  }, o.threads);
+  for (std::size_t k = 0; k < subsets.size(); ++k) {
+    std::string name;
+    for (int u : subsets[k]) name += (name.empty() ? "" : "+") + std::string(kUnitNames[static_cast<std::size_t>(u)]);
+    std::vector<std::string> row = {name.empty() ? "-" : name};
+    for (int with_t = 0; with_t < 2; ++with_t)
+      row.insert(row.end(), cells[2 * k + static_cast<std::size_t>(with_t)].begin(), cells[2 * k + static_cast<std::size_t>(with_t)].end());
     t.rows.push_back(row);
   }
   return t;
@@ -107,37 +136,48 @@ ExperimentTable subjects(const Eigen::MatrixXd& raw, const Eigen::VectorXi& y, c
   ExperimentTable t;
   t.title = "Tables 4.14-4.15: best subject combinations per size, correct classification (%)";
   t.columns = {"cv", "classifier", "size", "best subjects", "%", "subsets tried"};
-  core::Progress progress("subjects", schemes.size() * cls.size() * ((1u << ns) - 1));
-  for (const auto& scheme : schemes) {
-    for (const auto& c : cls) {
+  // One job per subject subset: PCA once, then every classifier and scheme.
+  const unsigned masks = (1u << ns) - 1;
+  struct Cell { int size; std::string label; std::vector<double> acc; };  // acc[scheme * |cls| + c], NaN = n/a
+  std::vector<Cell> cells(masks);
+  core::Progress progress("subjects", masks);
+  core::parallel_for(masks, [&](std::size_t m) {
+    const unsigned mask = static_cast<unsigned>(m) + 1;
+    Cell& cell = cells[m];
+    std::vector<int> chosen;
+    for (int k = 0; k < ns; ++k)
+      if (mask & (1u << k)) {
+        chosen.push_back(present[static_cast<std::size_t>(k)]);
+        cell.label += (cell.label.empty() ? "" : ",") + std::to_string(present[static_cast<std::size_t>(k)] + 1);
+      }
+    cell.size = static_cast<int>(chosen.size());
+    std::vector<int> rows;
+    for (std::size_t i = 0; i < subj.size(); ++i)
+      if (std::find(chosen.begin(), chosen.end(), subj[i]) != chosen.end()) rows.push_back(static_cast<int>(i));
+    const Eigen::MatrixXd x = thesis_features(rows_subset(raw, rows), 30);
+    Eigen::VectorXi yy(static_cast<Eigen::Index>(rows.size()));
+    for (std::size_t i = 0; i < rows.size(); ++i) yy(static_cast<Eigen::Index>(i)) = y(rows[i]);
+    const std::vector<int> ss = rows_subset(subj, rows);
+    for (const auto& scheme : schemes)
+      for (const auto& c : cls)
+        cell.acc.push_back(scheme == "l1o" && cell.size < 2
+                               ? std::nan("")
+                               : evaluate(x, yy, ss, kNumActivities, c, on_features(o, parse_cv(scheme))).accuracy);
+    progress.advance();
+  }, o.threads);
+  for (std::size_t si = 0; si < schemes.size(); ++si)
+    for (std::size_t ci = 0; ci < cls.size(); ++ci) {
       std::map<int, std::pair<double, std::string>> best;
       std::map<int, int> tried;
-      for (unsigned mask = 1; mask < (1u << ns); ++mask) {
-        progress.advance();
-        std::vector<int> chosen;
-        std::string label;
-        for (int k = 0; k < ns; ++k)
-          if (mask & (1u << k)) {
-            chosen.push_back(present[static_cast<std::size_t>(k)]);
-            label += (label.empty() ? "" : ",") + std::to_string(present[static_cast<std::size_t>(k)] + 1);
-          }
-        const int size = static_cast<int>(chosen.size());
-        if (scheme == "l1o" && size < 2) continue;
-        std::vector<int> rows;
-        for (std::size_t i = 0; i < subj.size(); ++i)
-          if (std::find(chosen.begin(), chosen.end(), subj[i]) != chosen.end()) rows.push_back(static_cast<int>(i));
-        const Eigen::MatrixXd x = rows_subset(raw, rows);
-        Eigen::VectorXi yy(static_cast<Eigen::Index>(rows.size()));
-        for (std::size_t i = 0; i < rows.size(); ++i) yy(static_cast<Eigen::Index>(i)) = y(rows[i]);
-        const double acc = evaluate(x, yy, rows_subset(subj, rows), kNumActivities, c,
-                                    base_options(o, parse_cv(scheme), "pca:30")).accuracy;
-        ++tried[size];
-        if (!best.count(size) || acc > best[size].first) best[size] = {acc, label};
+      for (const Cell& cell : cells) {
+        const double acc = cell.acc[si * cls.size() + ci];
+        if (std::isnan(acc)) continue;
+        ++tried[cell.size];
+        if (!best.count(cell.size) || acc > best[cell.size].first) best[cell.size] = {acc, cell.label};
       }
       for (const auto& [size, b] : best)
-        t.rows.push_back({scheme, c, std::to_string(size), b.second, pct(b.first), std::to_string(tried[size])});
+        t.rows.push_back({schemes[si], cls[ci], std::to_string(size), b.second, pct(b.first), std::to_string(tried[size])});
     }
-  }
   return t;
 }
 

@@ -17,6 +17,41 @@ constexpr int kFormatVersion = 1;
 
 /// Makes each column's entry of largest magnitude positive (first such entry on ties), so
 /// the components do not depend on the eigensolver's arbitrary signs.
+extern "C" void dsyevr_(const char* jobz, const char* range, const char* uplo, const int* n, double* a,
+                        const int* lda, const double* vl, const double* vu, const int* il, const int* iu,
+                        const double* abstol, int* m, double* w, double* z, const int* ldz, int* isuppz,
+                        double* work, const int* lwork, int* iwork, const int* liwork, int* info);
+
+/// The `k` largest eigenpairs of a symmetric matrix (lower triangle read), decreasing,
+/// by LAPACK's MRRR (dsyevr with an index range): a fraction of the full decomposition's
+/// cost when k ≪ d, which matters when PCA is refitted on every training fold.
+void top_eigenpairs(Eigen::MatrixXd& cov, int k, Eigen::VectorXd& values, Eigen::MatrixXd& vectors) {
+  const int n = static_cast<int>(cov.rows());
+  const int il = n - k + 1, iu = n;
+  const double zero = 0, abstol = 0;
+  int m = 0, info = 0, lwork = -1, liwork = -1, iwork_query = 0;
+  double work_query = 0;
+  Eigen::VectorXd w(n);
+  Eigen::MatrixXd z(n, k);
+  std::vector<int> isuppz(static_cast<std::size_t>(2 * k));
+  dsyevr_("V", "I", "L", &n, cov.data(), &n, &zero, &zero, &il, &iu, &abstol, &m, w.data(), z.data(), &n,
+          isuppz.data(), &work_query, &lwork, &iwork_query, &liwork, &info);
+  lwork = static_cast<int>(work_query);
+  liwork = iwork_query;
+  std::vector<double> work(static_cast<std::size_t>(lwork));
+  std::vector<int> iwork(static_cast<std::size_t>(liwork));
+  dsyevr_("V", "I", "L", &n, cov.data(), &n, &zero, &zero, &il, &iu, &abstol, &m, w.data(), z.data(), &n,
+          isuppz.data(), work.data(), &lwork, iwork.data(), &liwork, &info);
+  if (info != 0 || m != k) throw std::runtime_error("pca.fit: eigen-decomposition failed (dsyevr info " +
+                                                    std::to_string(info) + ")");
+  values.resize(k);
+  vectors.resize(n, k);
+  for (int j = 0; j < k; ++j) {  // LAPACK returns ascending order
+    values[j] = w[k - 1 - j];
+    vectors.col(j) = z.col(k - 1 - j);
+  }
+}
+
 void fix_signs(Eigen::MatrixXd& v) {
   for (Eigen::Index j = 0; j < v.cols(); ++j) {
     Eigen::Index arg = 0;
@@ -40,22 +75,10 @@ void Pca::fit(const Eigen::MatrixXd& X, int dim) {
   // Sample covariance (N − 1 normalization, as MATLAB's cov/princomp); lower triangle only.
   Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(d, d);
   cov.selfadjointView<Eigen::Lower>().rankUpdate(xc.transpose(), 1.0 / static_cast<double>(n - 1));
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(cov);  // reads the lower triangle
-  if (es.info() != Eigen::Success) throw std::runtime_error("pca.fit: eigen-decomposition failed");
-
-  // Eigen returns increasing eigenvalues; take them in decreasing order (stable on ties).
-  std::vector<Eigen::Index> order(static_cast<std::size_t>(d));
-  std::iota(order.begin(), order.end(), Eigen::Index{0});
-  const Eigen::VectorXd& ev = es.eigenvalues();
-  std::stable_sort(order.begin(), order.end(),
-                   [&](Eigen::Index a, Eigen::Index b) { return ev[a] > ev[b]; });
-  Eigen::MatrixXd comp(d, dim);
-  Eigen::VectorXd var(dim);
-  for (int k = 0; k < dim; ++k) {
-    const Eigen::Index j = order[static_cast<std::size_t>(k)];
-    comp.col(k) = es.eigenvectors().col(j);
-    var[k] = std::max(0.0, ev[j]);  // PSD: negative values are rounding noise
-  }
+  Eigen::VectorXd var;
+  Eigen::MatrixXd comp;
+  top_eigenpairs(cov, dim, var, comp);
+  var = var.cwiseMax(0.0);  // PSD: negative values are rounding noise
   fix_signs(comp);
   mean = mu;
   components = std::move(comp);

@@ -69,12 +69,26 @@ std::string confusion_markdown(const Eigen::MatrixXi& m) {
 void table42(std::string& md, Runs& runs, const Eigen::MatrixXd& raw, const Eigen::VectorXi& y,
              const std::vector<int>& subj, const ReproductionOptions& o) {
   const std::vector<CvScheme> schemes = {CvScheme::Rrss, CvScheme::PFold, CvScheme::L1O};
+  // Strict mode: the per-fold pipelines are the same for every classifier; fit them once.
+  std::map<std::pair<int, int>, PreparedFolds> prepared;
+  for (CvScheme cv : schemes)
+    for (int reps : {o.repeats, o.expensive_repeats}) {
+      if (prepared.count({static_cast<int>(cv), reps})) continue;
+      EvaluationOptions e;
+      e.cv.scheme = cv;
+      e.cv.repeats = reps;
+      e.cv.seed = o.seed;
+      e.mode = Mode::Strict;
+      e.threads = o.threads;
+      prepared[{static_cast<int>(cv), reps}] = prepare_strict_folds(raw, y, subj, e);
+    }
   for (Mode mode : {Mode::Thesis, Mode::Strict}) {
     for (const auto& row : kThesisTable42) {
       for (CvScheme cv : schemes) {
         EvaluationOptions e;
         e.cv.scheme = cv;
         e.cv.repeats = expensive(row.method) ? o.expensive_repeats : o.repeats;
+        e.prepared = &prepared.at({static_cast<int>(cv), e.cv.repeats});
         e.cv.seed = o.seed;
         e.mode = mode;
         e.pipeline.seed = o.seed;

@@ -16,6 +16,17 @@ enum class Mode { Thesis, Strict };
 Mode parse_mode(const std::string& name);
 std::string mode_name(Mode mode);
 
+/// Strict mode's per-fold classifier inputs (normalization and PCA fitted on each training
+/// fold), computed once and shared by every classifier evaluated on the same folds.
+struct PreparedFolds {
+  CvOptions cv;
+  std::string reduce;
+  std::vector<Repetition> reps;
+  /// [repetition][fold] → (train features, test features)
+  std::vector<std::vector<std::pair<Eigen::MatrixXd, Eigen::MatrixXd>>> data;
+  double pipeline_seconds_per_fold = 0;
+};
+
 struct EvaluationOptions {
   CvOptions cv;
   Mode mode = Mode::Thesis;
@@ -24,6 +35,8 @@ struct EvaluationOptions {
   bool keep_scores = false;  ///< collect test-fold scores of the first repetition (ROC)
   unsigned threads = 0;      ///< folds run in parallel on this many workers
   bool progress = true;
+  /// Strict mode only: reuse these per-fold inputs (must match cv and pipeline.reduce).
+  const PreparedFolds* prepared = nullptr;
 };
 
 struct EvaluationResult {
@@ -45,6 +58,10 @@ struct EvaluationResult {
   Eigen::VectorXi score_labels;
   int num_classes = 0;
 };
+
+/// Fits the strict-mode pipeline (no label use: PCA or none) on every training fold.
+PreparedFolds prepare_strict_folds(const Eigen::MatrixXd& raw, const Eigen::VectorXi& labels,
+                                   const std::vector<int>& subjects, const EvaluationOptions& options);
 
 /// raw: N × D raw features (normally 1,170); labels 0..C-1; subjects per row.
 EvaluationResult evaluate(const Eigen::MatrixXd& raw, const Eigen::VectorXi& labels,
