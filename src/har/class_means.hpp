@@ -2,7 +2,9 @@
 /// Per-class mean vectors, shared by LSM (Eq. 4.2), DTW₁ and BDM, and the score given to
 /// classes that had no training samples.
 #include <Eigen/Core>
+#include <iosfwd>
 #include <limits>
+#include <string>
 
 namespace isense::har::detail {
 
@@ -19,5 +21,19 @@ struct ClassMeans {
 
 /// Means of the rows of X per label (labels already checked to lie in [0, num_classes)).
 ClassMeans class_means(const Eigen::MatrixXd& X, const Eigen::VectorXi& y, int num_classes);
+
+/// The model record of a nearest-mean classifier (LSM, DTW₁): counts and means.
+void save_class_means(std::ostream& out, const std::string& name, int version, const ClassMeans& m);
+/// Validates what it reads (a class present, finite means); throws core::InputError.
+ClassMeans load_class_means(std::istream& in, const std::string& name, int version);
+
+/// The model record of a nearest-neighbour classifier (k-NN, DTW₂): labels and vectors.
+struct LabelledVectors {
+  int num_classes = 0;
+  Eigen::VectorXi labels;
+  Eigen::MatrixXd vectors;
+};
+void save_labelled_vectors(std::ostream& out, const std::string& name, int version, const LabelledVectors& v);
+LabelledVectors load_labelled_vectors(std::istream& in, const std::string& name, int version);
 
 }  // namespace isense::har::detail

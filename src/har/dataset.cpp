@@ -1,5 +1,7 @@
 #include "isense/har/dataset.hpp"
 
+#include "isense/core/data_dir.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -269,9 +271,7 @@ Segment read_segment_file(const std::filesystem::path& path, bool require_125_ro
 }
 
 std::filesystem::path embedded_data_path() {
-  const char* env = std::getenv("ISENSE_DATA_DIR");
-  const fs::path dir = env && *env ? fs::path(env) : fs::path(ISENSE_DATA_DIR);
-  return dir / "daily-sports-activities" / "dsa-subset.tar.xz";
+  return core::embedded_data_dir() / "daily-sports-activities" / "dsa-subset.tar.xz";
 }
 
 std::filesystem::path full_data_path() {

@@ -56,25 +56,13 @@ Eigen::MatrixXd Dtw1::scores(const Eigen::MatrixXd& X) const {
 }
 
 void Dtw1::save(std::ostream& out) const {
-  detail::ModelWriter w(out, "dtw1", kModelVersion);
-  w.count("classes", num_classes());
-  w.count("features", num_features());
-  w.ints("counts", counts_);
-  w.matrix("means", means_);
-  w.finish();
+  detail::save_class_means(out, "dtw1", kModelVersion, {means_, counts_});
 }
 
 void Dtw1::load(std::istream& in) {
-  detail::ModelReader r(in, "dtw1", kModelVersion);
-  const auto c = r.count("classes", 1, std::numeric_limits<int>::max());
-  const auto d = r.count("features", 1, std::numeric_limits<int>::max());
-  Eigen::VectorXi counts = r.ints("counts", c, 0, std::numeric_limits<int>::max());
-  Eigen::MatrixXd means = r.matrix("means", c, d);
-  r.finish();
-  if ((counts.array() == 0).all()) r.fail("no class has training samples");
-  if (!means.allFinite()) r.fail("non-finite class mean");
-  means_ = std::move(means);
-  counts_ = std::move(counts);
+  detail::ClassMeans m = detail::load_class_means(in, "dtw1", kModelVersion);
+  means_ = std::move(m.means);
+  counts_ = std::move(m.counts);
 }
 
 std::unique_ptr<Classifier> Dtw1::clone_unfitted() const {
@@ -134,27 +122,14 @@ Eigen::MatrixXd Dtw2::scores(const Eigen::MatrixXd& X) const {
 }
 
 void Dtw2::save(std::ostream& out) const {
-  detail::ModelWriter w(out, "dtw2", kModelVersion);
-  w.count("classes", num_classes_);
-  w.count("features", num_features());
-  w.count("vectors", train_.rows());
-  w.ints("labels", labels_);
-  w.matrix("vectors", train_);
-  w.finish();
+  detail::save_labelled_vectors(out, "dtw2", kModelVersion, {num_classes_, labels_, train_});
 }
 
 void Dtw2::load(std::istream& in) {
-  detail::ModelReader r(in, "dtw2", kModelVersion);
-  const auto c = r.count("classes", 1, std::numeric_limits<int>::max());
-  const auto d = r.count("features", 1, std::numeric_limits<int>::max());
-  const auto n = r.count("vectors", 1, std::numeric_limits<int>::max());
-  Eigen::VectorXi labels = r.ints("labels", n, 0, static_cast<int>(c - 1));
-  Eigen::MatrixXd train = r.matrix("vectors", n, d);
-  r.finish();
-  if (!train.allFinite()) r.fail("non-finite training vector");
-  num_classes_ = static_cast<int>(c);
-  labels_ = std::move(labels);
-  train_ = std::move(train);
+  detail::LabelledVectors v = detail::load_labelled_vectors(in, "dtw2", kModelVersion);
+  num_classes_ = v.num_classes;
+  labels_ = std::move(v.labels);
+  train_ = std::move(v.vectors);
   build_index();
 }
 

@@ -10,6 +10,7 @@
 
 #include "isense/core/parallel.hpp"
 #include "isense/core/progress.hpp"
+#include "har/row_select.hpp"
 
 namespace isense::har {
 namespace {
@@ -17,17 +18,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-Eigen::MatrixXd rows_of(const Eigen::MatrixXd& m, const std::vector<int>& rows) {
-  Eigen::MatrixXd out(static_cast<Eigen::Index>(rows.size()), m.cols());
-  for (std::size_t i = 0; i < rows.size(); ++i) out.row(static_cast<Eigen::Index>(i)) = m.row(rows[i]);
-  return out;
-}
-
-Eigen::VectorXi rows_of(const Eigen::VectorXi& v, const std::vector<int>& rows) {
-  Eigen::VectorXi out(static_cast<Eigen::Index>(rows.size()));
-  for (std::size_t i = 0; i < rows.size(); ++i) out(static_cast<Eigen::Index>(i)) = v(rows[i]);
-  return out;
-}
+using detail::select_rows;
 
 struct FoldOutcome {
   Eigen::VectorXi predicted;
@@ -72,11 +63,11 @@ PreparedFolds prepare_strict_folds(const Eigen::MatrixXd& raw, const Eigen::Vect
     PipelineOptions popt = options.pipeline;
     popt.threads = 1;
     FeaturePipeline pipe(popt);
-    const Eigen::MatrixXd raw_train = rows_of(raw, fold.train);
+    const Eigen::MatrixXd raw_train = select_rows(raw, fold.train);
     pipe.fit(raw_train);
     auto& slot = p.data[static_cast<std::size_t>(r)][static_cast<std::size_t>(f)];
     slot.first = pipe.transform(raw_train);
-    slot.second = pipe.transform(rows_of(raw, fold.test));
+    slot.second = pipe.transform(select_rows(raw, fold.test));
     secs[t] = seconds_since(t0);
     if (progress) progress->advance();
   }, options.threads);
@@ -128,10 +119,10 @@ EvaluationResult evaluate(const Eigen::MatrixXd& raw, const Eigen::VectorXi& lab
     const Fold& fold = reps[static_cast<std::size_t>(tasks[t].first)][static_cast<std::size_t>(tasks[t].second)];
     FoldOutcome& out = outcomes[t];
     Eigen::MatrixXd train, test;
-    const Eigen::VectorXi y_train = rows_of(labels, fold.train);
+    const Eigen::VectorXi y_train = select_rows(labels, fold.train);
     if (global) {
-      train = rows_of(global_features, fold.train);
-      test = rows_of(global_features, fold.test);
+      train = select_rows(global_features, fold.train);
+      test = select_rows(global_features, fold.test);
     } else if (prepared) {
       const auto& slot = prepared->data[static_cast<std::size_t>(tasks[t].first)][static_cast<std::size_t>(tasks[t].second)];
       train = slot.first;
@@ -142,10 +133,10 @@ EvaluationResult evaluate(const Eigen::MatrixXd& raw, const Eigen::VectorXi& lab
       PipelineOptions popt = options.pipeline;
       popt.threads = 1;
       FeaturePipeline pipe(popt);
-      const Eigen::MatrixXd raw_train = rows_of(raw, fold.train);
+      const Eigen::MatrixXd raw_train = select_rows(raw, fold.train);
       pipe.fit(raw_train, y_train, num_classes, prototype.get());
       train = pipe.transform(raw_train);
-      test = pipe.transform(rows_of(raw, fold.test));
+      test = pipe.transform(select_rows(raw, fold.test));
       out.pipeline_seconds = seconds_since(t0);
     }
     auto model = prototype->clone_unfitted();

@@ -12,6 +12,7 @@
 #include "isense/core/progress.hpp"
 #include "isense/har/feature_selection.hpp"
 #include "isense/har/features.hpp"
+#include "har/row_select.hpp"
 
 namespace isense::har {
 namespace {
@@ -22,18 +23,7 @@ Eigen::MatrixXd columns_of(const Eigen::MatrixXd& m, const std::vector<int>& col
   return out;
 }
 
-template <class T>
-std::vector<T> rows_subset(const std::vector<T>& v, const std::vector<int>& rows) {
-  std::vector<T> out;
-  for (int r : rows) out.push_back(v[static_cast<std::size_t>(r)]);
-  return out;
-}
-
-Eigen::MatrixXd rows_subset(const Eigen::MatrixXd& m, const std::vector<int>& rows) {
-  Eigen::MatrixXd out(static_cast<Eigen::Index>(rows.size()), m.cols());
-  for (std::size_t i = 0; i < rows.size(); ++i) out.row(static_cast<Eigen::Index>(i)) = m.row(rows[i]);
-  return out;
-}
+using detail::select_rows;
 
 std::string pct(double v) { return fmt::format("{:.1f}", v); }
 
@@ -154,10 +144,9 @@ ExperimentTable subjects(const Eigen::MatrixXd& raw, const Eigen::VectorXi& y, c
     std::vector<int> rows;
     for (std::size_t i = 0; i < subj.size(); ++i)
       if (std::find(chosen.begin(), chosen.end(), subj[i]) != chosen.end()) rows.push_back(static_cast<int>(i));
-    const Eigen::MatrixXd x = thesis_features(rows_subset(raw, rows), 30);
-    Eigen::VectorXi yy(static_cast<Eigen::Index>(rows.size()));
-    for (std::size_t i = 0; i < rows.size(); ++i) yy(static_cast<Eigen::Index>(i)) = y(rows[i]);
-    const std::vector<int> ss = rows_subset(subj, rows);
+    const Eigen::MatrixXd x = thesis_features(select_rows(raw, rows), 30);
+    const Eigen::VectorXi yy = select_rows(y, rows);
+    const std::vector<int> ss = select_rows(subj, rows);
     for (const auto& scheme : schemes)
       for (const auto& c : cls)
         cell.acc.push_back(scheme == "l1o" && cell.size < 2

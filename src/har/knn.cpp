@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "har/class_means.hpp"
 #include "har/learn_common.hpp"
 #include "har/model_io.hpp"
 
@@ -120,27 +121,14 @@ Eigen::VectorXi Knn::predict(const Eigen::MatrixXd& X) const {
 }
 
 void Knn::save(std::ostream& out) const {
-  detail::ModelWriter w(out, "knn", kModelVersion);
-  w.count("classes", num_classes_);
-  w.count("features", num_features());
-  w.count("vectors", train_.rows());
-  w.ints("labels", labels_);
-  w.matrix("vectors", train_);
-  w.finish();
+  detail::save_labelled_vectors(out, "knn", kModelVersion, {num_classes_, labels_, train_});
 }
 
 void Knn::load(std::istream& in) {
-  detail::ModelReader r(in, "knn", kModelVersion);
-  const auto c = r.count("classes", 1, std::numeric_limits<int>::max());
-  const auto d = r.count("features", 1, std::numeric_limits<int>::max());
-  const auto n = r.count("vectors", 1, std::numeric_limits<int>::max());
-  Eigen::VectorXi labels = r.ints("labels", n, 0, static_cast<int>(c - 1));
-  Eigen::MatrixXd train = r.matrix("vectors", n, d);
-  r.finish();
-  if (!train.allFinite()) r.fail("non-finite training vector");
-  num_classes_ = static_cast<int>(c);
-  labels_ = std::move(labels);
-  train_ = std::move(train);
+  detail::LabelledVectors v = detail::load_labelled_vectors(in, "knn", kModelVersion);
+  num_classes_ = v.num_classes;
+  labels_ = std::move(v.labels);
+  train_ = std::move(v.vectors);
   finish_model();
 }
 

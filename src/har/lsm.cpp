@@ -37,25 +37,13 @@ Eigen::MatrixXd Lsm::scores(const Eigen::MatrixXd& X) const {
 }
 
 void Lsm::save(std::ostream& out) const {
-  detail::ModelWriter w(out, "lsm", kModelVersion);
-  w.count("classes", num_classes());
-  w.count("features", num_features());
-  w.ints("counts", counts_);
-  w.matrix("means", means_);
-  w.finish();
+  detail::save_class_means(out, "lsm", kModelVersion, {means_, counts_});
 }
 
 void Lsm::load(std::istream& in) {
-  detail::ModelReader r(in, "lsm", kModelVersion);
-  const auto c = r.count("classes", 1, std::numeric_limits<int>::max());
-  const auto d = r.count("features", 1, std::numeric_limits<int>::max());
-  Eigen::VectorXi counts = r.ints("counts", c, 0, std::numeric_limits<int>::max());
-  Eigen::MatrixXd means = r.matrix("means", c, d);
-  r.finish();
-  if ((counts.array() == 0).all()) r.fail("no class has training samples");
-  if (!means.allFinite()) r.fail("non-finite class mean");
-  means_ = std::move(means);
-  counts_ = std::move(counts);
+  detail::ClassMeans m = detail::load_class_means(in, "lsm", kModelVersion);
+  means_ = std::move(m.means);
+  counts_ = std::move(m.counts);
 }
 
 std::unique_ptr<Classifier> Lsm::clone_unfitted() const { return std::make_unique<Lsm>(options_); }

@@ -1,6 +1,8 @@
 // End-to-end tests of the isense binary: output, exit codes, one-line errors.
 #include <gtest/gtest.h>
 
+#include "run_cli.hpp"
+
 #include <sys/wait.h>
 
 #include <array>
@@ -15,28 +17,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int code = -1;
-  std::string out, err;
-};
+using isense::testing::Outcome;
 
-Outcome run(const std::string& args) {
-  static int counter = 0;
-  const fs::path err_file = fs::temp_directory_path() / ("isense_cli_err_" + std::to_string(::getpid()) + "_" +
-                                                         std::to_string(counter++));
-  const std::string cmd = std::string(ISENSE_CLI) + " " + args + " 2>" + err_file.string();
-  Outcome r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = ::pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(in), {});
-  fs::remove(err_file);
-  return r;
-}
+Outcome run(const std::string& args) { return isense::testing::run_cli(args, std::filesystem::temp_directory_path() / "isense_cli_scratch"); }
 
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 

@@ -1,6 +1,8 @@
 // End-to-end: isense har train + predict on a held-out subject; bad inputs exit 1.
 #include <gtest/gtest.h>
 
+#include "run_cli.hpp"
+
 #include <sys/wait.h>
 
 #include <array>
@@ -14,25 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int code = -1;
-  std::string out, err;
-};
+using isense::testing::Outcome;
 
-Outcome run(const std::string& args, const fs::path& dir) {
-  const fs::path err_file = dir / "stderr.txt";
-  const std::string cmd = std::string(ISENSE_CLI) + " " + args + " 2>" + err_file.string();
-  Outcome r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = ::pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(in), {});
-  return r;
-}
+Outcome run(const std::string& args, const fs::path& dir) { return isense::testing::run_cli(args, dir / "scratch"); }
 
 class HarCli : public ::testing::Test {
  protected:
