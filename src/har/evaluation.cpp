@@ -164,6 +164,7 @@ EvaluationResult evaluate(const Eigen::MatrixXd& raw, const Eigen::VectorXi& lab
   res.num_classes = num_classes;
   res.confusion = Eigen::MatrixXi::Zero(num_classes, num_classes);
   res.unclassified = Eigen::VectorXi::Zero(num_classes);
+  res.unclassified_first = Eigen::VectorXi::Zero(num_classes);
   res.confusion_first = Eigen::MatrixXi::Zero(num_classes, num_classes);
   std::vector<long> correct(reps.size(), 0), total(reps.size(), 0);
   double train_s = 0, pipe_s = 0, predict_s = 0;
@@ -178,7 +179,10 @@ EvaluationResult evaluate(const Eigen::MatrixXd& raw, const Eigen::VectorXi& lab
     for (std::size_t i = 0; i < fold.test.size(); ++i) {
       const int truth = labels(fold.test[i]);
       const int pred = out.predicted(static_cast<Eigen::Index>(i));
-      if (pred < 0) ++res.unclassified(truth);
+      if (pred < 0) {
+        ++res.unclassified(truth);
+        if (r == 0) ++res.unclassified_first(truth);
+      }
       else {
         res.confusion(truth, pred) += 1;
         if (r == 0) res.confusion_first(truth, pred) += 1;

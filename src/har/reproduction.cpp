@@ -168,16 +168,15 @@ void confusions(std::string& md, Runs& runs, const ReproductionOptions& o) {
       md += fmt::format("![{} confusion](har/{})\n\n", c, file.filename().string());
     }
   }
-  md += "### Table 4.9: correctly / incorrectly classified per activity (P-fold, first run, out of each class's count)\n\n";
+  md += "### Table 4.9: correctly / incorrectly classified per activity (P-fold, first run; ANN's incorrect include its unclassified)\n\n";
   md += "| activity | svm correct | svm incorrect | ann correct | ann incorrect | ann unclassified |\n|---|---|---|---|---|---|\n";
   const auto& svm = runs.r[Runs::key(Mode::Thesis, CvScheme::PFold, "svm")];
   const auto& ann = runs.r[Runs::key(Mode::Thesis, CvScheme::PFold, "ann")];
-  const int reps = static_cast<int>(ann.accuracy_per_repetition.size());
   for (int c = 0; c < kNumActivities; ++c) {
-    const int sc = svm.confusion_first(c, c), st = svm.confusion_first.row(c).sum();
-    const int ac = ann.confusion_first(c, c), at = ann.confusion_first.row(c).sum();
-    const int un = ann.unclassified(c) / std::max(1, reps);  // summed over runs; per-run mean
-    md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", class_label(c), sc, st - sc, ac, at - ac + un, un);
+    const int sc = svm.confusion_first(c, c), st = svm.confusion_first.row(c).sum() + svm.unclassified_first(c);
+    const int ac = ann.confusion_first(c, c), at = ann.confusion_first.row(c).sum() + ann.unclassified_first(c);
+    md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", class_label(c), sc, st - sc, ac, at - ac,
+                      ann.unclassified_first(c));
   }
   md += "\n";
 }

@@ -48,7 +48,8 @@ struct EvaluationResult {
   std::vector<int> fold_subject;          ///< L1O: the held-out subject of each fold
   Eigen::MatrixXi confusion;  ///< [true][predicted], summed over repetitions
   Eigen::MatrixXi confusion_first;  ///< the first repetition's (each vector tested once)
-  Eigen::VectorXi unclassified;  ///< per true class, predictions of -1 (ANN)
+  Eigen::VectorXi unclassified;  ///< per true class, predictions of -1 (ANN), all runs
+  Eigen::VectorXi unclassified_first;  ///< the same, first run only
   double train_seconds_per_fold = 0;     ///< mean classifier training time
   double pipeline_seconds_per_fold = 0;  ///< strict mode: normalization + reduction fit
   double predict_ms_per_vector = 0;
