@@ -41,10 +41,9 @@ const Dataset& segments(std::string* origin) {
   return data;
 }
 
-void BM_FeaturesAllSegments(benchmark::State& state) {
+void features_all_segments(benchmark::State& state, unsigned threads) {
   std::string origin;
   const Dataset& data = segments(&origin);
-  const auto threads = static_cast<unsigned>(state.range(0));
   for (auto _ : state) {
     Eigen::MatrixXd X = isense::har::extract_features(data, threads);
     benchmark::DoNotOptimize(X.data());
@@ -53,7 +52,15 @@ void BM_FeaturesAllSegments(benchmark::State& state) {
   state.counters["segments"] = static_cast<double>(data.size());
   state.SetLabel(origin);
 }
-BENCHMARK(BM_FeaturesAllSegments)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+// Family names for scripts/run-bench.sh (no "/" in them).
+const bool kRegistered = [] {
+  for (unsigned t : {1u, 2u})
+    benchmark::RegisterBenchmark(t == 1 ? "har-features-9120-1thread" : "har-features-9120-2threads",
+                                 [t](benchmark::State& s) { features_all_segments(s, t); })
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  return true;
+}();
 
 void BM_FeaturesOneSegment(benchmark::State& state) {
   const Dataset& data = segments(nullptr);
@@ -63,14 +70,14 @@ void BM_FeaturesOneSegment(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_FeaturesOneSegment)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FeaturesOneSegment)->Name("har-features-one-segment")->Unit(benchmark::kMicrosecond);
 
 void BM_LoadEmbeddedSubset(benchmark::State& state) {
   std::size_t n = 0;
   for (auto _ : state) n = isense::har::load_dataset(isense::har::embedded_data_path()).size();
   state.counters["segments"] = static_cast<double>(n);
 }
-BENCHMARK(BM_LoadEmbeddedSubset)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LoadEmbeddedSubset)->Name("har-load-embedded")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_LoadFullData(benchmark::State& state) {
   const auto full = isense::har::full_data_path();
@@ -84,7 +91,7 @@ void BM_LoadFullData(benchmark::State& state) {
   for (auto _ : state) n = isense::har::load_dataset(full).size();
   state.counters["segments"] = static_cast<double>(n);
 }
-BENCHMARK(BM_LoadFullData)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LoadFullData)->Name("har-load-full")->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
