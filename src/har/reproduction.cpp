@@ -109,6 +109,9 @@ void table42(std::string& md, Runs& runs, const Eigen::MatrixXd& raw, const Eige
                     "(no more than 2.0 below in RRSS/P-fold and 4.0 in L1O for bdm, lsm, knn, dtw2, svm; "
                     "5.0 for rba, dtw1, ann).\n\n",
                     o.repeats, o.expensive_repeats);
+  md += "Cells that miss the target (✗) and cells more than 3 points above the thesis are discussed, with "
+        "the evidence, in [docs/har.md](../har.md#reproduction-where-we-differ-from-table-42-and-why); "
+        "strict mode is the leak check for the thesis-mode figures.\n\n";
   for (Mode mode : {Mode::Thesis, Mode::Strict}) {
     md += mode == Mode::Thesis
               ? "### Thesis mode (normalization and PCA fitted once on all 9,120 vectors, as the thesis did)\n\n"
