@@ -32,7 +32,7 @@ EvaluationOptions base_options(const ExperimentOptions& o, CvScheme cv, const st
   e.cv.scheme = cv;
   e.cv.repeats = o.repeats;
   e.cv.seed = o.seed;
-  e.mode = o.mode;
+  e.mode = Mode::Thesis;  // the experiments fit normalization and PCA per data subset, as the thesis
   e.pipeline.reduce = ReduceSpec::parse(reduce);
   e.pipeline.seed = o.seed;
   e.classifier.seed = o.seed;

@@ -1,7 +1,7 @@
 #pragma once
 /// The experiments of thesis Secs. 4.5.1 and 4.5.3.3–4.5.3.4: sensor subsets (Table 4.13),
 /// subject subsets (Tables 4.14–4.15), SFFS's first features (Table 4.10) and PCA's first
-/// features (Table 4.11).
+/// features (Table 4.11). All in thesis mode: normalization and PCA fitted on each data subset.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -16,7 +16,6 @@ struct ExperimentOptions {
   std::string cv;         ///< subjects: "pfold", "l1o" or empty = both
   int selection_steps = 5;  ///< SFFS / PCA: first N features (Tables 4.10–4.11: 5)
   int selection_folds = 10;  ///< SFFS candidates scored by P-fold with this P
-  Mode mode = Mode::Thesis;
   unsigned long long seed = 1;
   unsigned threads = 0;
   bool progress = true;
