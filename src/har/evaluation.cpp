@@ -7,6 +7,7 @@
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include "isense/core/parallel.hpp"
 #include "isense/core/progress.hpp"
@@ -19,6 +20,18 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 using detail::select_rows;
+
+/// Strict mode: fits the pipeline on a training fold and returns (train, test) features.
+std::pair<Eigen::MatrixXd, Eigen::MatrixXd> fold_features(const Eigen::MatrixXd& raw, const Eigen::VectorXi& labels,
+                                                          const Fold& fold, const PipelineOptions& options,
+                                                          int num_classes, const Classifier* prototype) {
+  PipelineOptions popt = options;
+  popt.threads = 1;  // parallelism is over folds
+  FeaturePipeline pipe(popt);
+  const Eigen::MatrixXd raw_train = select_rows(raw, fold.train);
+  pipe.fit(raw_train, select_rows(labels, fold.train), num_classes, prototype);
+  return {pipe.transform(raw_train), pipe.transform(select_rows(raw, fold.test))};
+}
 
 struct FoldOutcome {
   Eigen::VectorXi predicted;
@@ -60,14 +73,8 @@ PreparedFolds prepare_strict_folds(const Eigen::MatrixXd& raw, const Eigen::Vect
     const auto [r, f] = tasks[t];
     const Fold& fold = p.reps[static_cast<std::size_t>(r)][static_cast<std::size_t>(f)];
     const auto t0 = Clock::now();
-    PipelineOptions popt = options.pipeline;
-    popt.threads = 1;
-    FeaturePipeline pipe(popt);
-    const Eigen::MatrixXd raw_train = select_rows(raw, fold.train);
-    pipe.fit(raw_train);
-    auto& slot = p.data[static_cast<std::size_t>(r)][static_cast<std::size_t>(f)];
-    slot.first = pipe.transform(raw_train);
-    slot.second = pipe.transform(select_rows(raw, fold.test));
+    p.data[static_cast<std::size_t>(r)][static_cast<std::size_t>(f)] =
+        fold_features(raw, labels, fold, options.pipeline, 0, nullptr);
     secs[t] = seconds_since(t0);
     if (progress) progress->advance();
   }, options.threads);
@@ -130,13 +137,7 @@ EvaluationResult evaluate(const Eigen::MatrixXd& raw, const Eigen::VectorXi& lab
       out.pipeline_seconds = prepared->pipeline_seconds_per_fold;
     } else {
       const auto t0 = Clock::now();
-      PipelineOptions popt = options.pipeline;
-      popt.threads = 1;
-      FeaturePipeline pipe(popt);
-      const Eigen::MatrixXd raw_train = select_rows(raw, fold.train);
-      pipe.fit(raw_train, y_train, num_classes, prototype.get());
-      train = pipe.transform(raw_train);
-      test = pipe.transform(select_rows(raw, fold.test));
+      std::tie(train, test) = fold_features(raw, labels, fold, options.pipeline, num_classes, prototype.get());
       out.pipeline_seconds = seconds_since(t0);
     }
     auto model = prototype->clone_unfitted();

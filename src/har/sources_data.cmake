@@ -7,8 +7,6 @@ target_sources(isense PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/spectrum.cpp
   ${CMAKE_CURRENT_LIST_DIR}/features.cpp
 )
-# Where embedded_data_path() and full_data_path() look by default ($ISENSE_DATA_DIR and
-# $ISENSE_DSA_DIR override them at run time).
+# Where full_data_path() looks by default ($ISENSE_DSA_DIR overrides it at run time).
 target_compile_definitions(isense PRIVATE
-  ISENSE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   ISENSE_DEFAULT_DSA_DIR="${PROJECT_SOURCE_DIR}/../shared/data/daily-sports-activities")
