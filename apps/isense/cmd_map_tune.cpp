@@ -9,6 +9,7 @@
 #include "map_common.hpp"
 #include "isense/core/csv.hpp"
 #include "isense/core/error_criterion.hpp"
+#include "isense/core/parallel.hpp"
 #include "isense/mapfit/snake.hpp"
 #include "isense/mapfit/som.hpp"
 #include "isense/optim/grid_search.hpp"
@@ -21,6 +22,7 @@ struct TuneArgs {
   std::string model, points, reference, search = "grid+pso";
   int grid_counts = 6;          ///< 6⁴ = 1,296 samples (Table 2.3)
   int particles = 20, iterations = 20;  ///< Table 2.3
+  std::string evaluate;  ///< CSV of parameter rows to evaluate instead of searching
 };
 
 struct Space {
@@ -77,10 +79,26 @@ nlohmann::json params_json(const Space& s, const Eigen::VectorXd& p) {
   return j;
 }
 
+/// --evaluate: the objective at each row of a CSV of parameter vectors (the search's own
+/// objective, for external optimisers such as bench/peers/pso_pyswarms.py), in parallel.
+void run_evaluate(const TuneArgs& a, const Context& ctx, const Space& s, const optim::Objective& f) {
+  const core::CsvTable t = core::read_csv(a.evaluate, s.names.size());
+  std::vector<double> values(static_cast<std::size_t>(t.values.rows()));
+  core::parallel_for(values.size(), [&](std::size_t i) {
+    values[i] = f(t.values.row(static_cast<Eigen::Index>(i)).transpose());
+  }, ctx.threads);
+  if (ctx.json) {
+    print_json({{"model", a.model}, {"parameters", s.names}, {"values", values}});
+    return;
+  }
+  for (const double v : values) std::cout << fmt::format("{:.17g}\n", v);
+}
+
 void run_tune(const TuneArgs& a, const Context& ctx) {
   const core::PointSet points = core::read_points_csv(a.points), reference = core::read_points_csv(a.reference);
   const Space s = space_of(a.model);
   const auto f = objective(a.model, points, reference, ctx.seed);
+  if (!a.evaluate.empty()) return run_evaluate(a, ctx, s, f);
   nlohmann::json j = {{"model", a.model}, {"search", a.search}};
   Eigen::VectorXd best;
   double best_value = std::numeric_limits<double>::infinity();
@@ -144,6 +162,9 @@ void register_map_tune(CLI::App* map, Context& ctx) {
   tune->add_option("--grid-counts", a->grid_counts, "Samples per parameter (6 → 1,296)")->check(CLI::Range(1, 50))->capture_default_str();
   tune->add_option("--particles", a->particles, "PSO particles")->check(CLI::Range(1, 10000))->capture_default_str();
   tune->add_option("--iterations", a->iterations, "PSO iterations")->check(CLI::Range(0, 10000))->capture_default_str();
+  tune->add_option("--evaluate", a->evaluate,
+                   "Only evaluate the objective at each row of this CSV (alpha,beta,gamma,kappa or "
+                   "lambda0,sigma0,k_lambda,k_sigma); prints one value per row")->check(CLI::ExistingFile);
   on_run(tune, ctx, [a, &ctx] { run_tune(*a, ctx); });
 }
 

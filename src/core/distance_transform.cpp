@@ -245,6 +245,30 @@ DistanceTransformResult distance_transform(const BinaryGrid& features,
   return result;
 }
 
+void distance_map_into(const BinaryGrid& features, std::vector<double>& out,
+                       std::vector<std::int32_t>& scratch) {
+  validate_grid(features, "distance_map_into");
+  const std::size_t rows = features.geometry.rows, cols = features.geometry.cols;
+  out.resize(rows * cols);
+  if (count_features(features.values) == 0) {
+    std::fill(out.begin(), out.end(), std::sqrt(static_cast<double>(rows * rows + cols * cols)));
+    return;
+  }
+  scratch.resize(rows * cols);
+  column_pass(features.values.data(), scratch.data(), rows, cols, 0, cols);
+  RowScratch w(cols, false);
+  std::vector<std::int64_t> sq(cols);
+  const bool fits_int32 = rows * rows + cols * cols < (std::size_t{1} << 31);
+  for (std::size_t r = 0; r < rows; ++r) {
+    row_pass(scratch.data() + r * cols, static_cast<std::int64_t>(cols), w, sq.data(), nullptr);
+    double* d = out.data() + r * cols;
+    if (fits_int32)
+      for (std::size_t c = 0; c < cols; ++c) d[c] = std::sqrt(static_cast<double>(static_cast<std::int32_t>(sq[c])));
+    else
+      for (std::size_t c = 0; c < cols; ++c) d[c] = std::sqrt(static_cast<double>(sq[c]));
+  }
+}
+
 // ---------------------------------------------------------------------------------------
 // DistanceSampler
 

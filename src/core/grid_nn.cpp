@@ -53,27 +53,35 @@ double GridNearest2D::nearest_sq(double x, double y) const {
     }
   };
   const long max_ring = std::max(nx_, ny_);
+  // After rings 0..r, an unscanned point lies in a cell beyond one of the block's sides
+  // that stop short of the grid's edge; its distance is at least q's distance to that side.
+  // The margin absorbs the rounding between cell assignment and the side's coordinate.
+  const double margin = 1e-9 * cell_;
+  auto lower_bound = [&](long r) {
+    double b = std::numeric_limits<double>::infinity();
+    if (cx - r > 0) b = std::min(b, x - (x0_ + static_cast<double>(cx - r) * cell_));
+    if (cx + r < nx_ - 1) b = std::min(b, x0_ + static_cast<double>(cx + r + 1) * cell_ - x);
+    if (cy - r > 0) b = std::min(b, y - (y0_ + static_cast<double>(cy - r) * cell_));
+    if (cy + r < ny_ - 1) b = std::min(b, y0_ + static_cast<double>(cy + r + 1) * cell_ - y);
+    return b - margin;
+  };
   for (long r = 0; r <= max_ring; ++r) {
-    // Every point in ring r (Chebyshev index distance r) is at least (r-1)·cell away.
-    if (r >= 1) {
-      const double bound = static_cast<double>(r - 1) * cell_;
-      if (bound * bound >= best) return best;
-    }
     if (r > kMaxRings) break;
     if (r == 0) {
       scan(cx, cy);
-      continue;
+    } else {
+      for (long gx = cx - r; gx <= cx + r; ++gx) {
+        scan(gx, cy - r);
+        scan(gx, cy + r);
+      }
+      for (long gy = cy - r + 1; gy <= cy + r - 1; ++gy) {
+        scan(cx - r, gy);
+        scan(cx + r, gy);
+      }
     }
-    for (long gx = cx - r; gx <= cx + r; ++gx) {
-      scan(gx, cy - r);
-      scan(gx, cy + r);
-    }
-    for (long gy = cy - r + 1; gy <= cy + r - 1; ++gy) {
-      scan(cx - r, gy);
-      scan(cx + r, gy);
-    }
+    const double bound = lower_bound(r);
+    if (bound == std::numeric_limits<double>::infinity() || (bound > 0 && bound * bound >= best)) return best;
   }
-  if (best < std::numeric_limits<double>::infinity() && max_ring <= kMaxRings) return best;
   std::call_once(fallback_once_, [&] { fallback_ = std::make_unique<KdTree>(*points_); });
   const double q[2] = {x, y};
   return fallback_->nearest(q).second;

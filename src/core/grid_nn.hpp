@@ -1,7 +1,8 @@
 #pragma once
 // Exact 2-D nearest-neighbour queries on a uniform bucket grid (private to core).
 // About 2 points a cell; a query scans square rings of cells around its own until the
-// ring's lower bound exceeds the best distance. Far queries (beyond kMaxRings) fall back
+// distance from the query to the scanned block's open sides exceeds the best distance
+// (often after its own cell alone, for points on curves). Far queries (beyond kMaxRings) fall back
 // to the k-d tree, so outliers cannot make a query cost O(N).
 #include <cstdint>
 #include <memory>

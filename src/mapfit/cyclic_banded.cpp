@@ -49,13 +49,12 @@ CyclicPentadiagonal::CyclicPentadiagonal(std::size_t n, double d, double e, doub
     dinv_[i] = 1.0 / dd[i];
   }
   const Eigen::Index idx[4] = {0, 1, static_cast<Eigen::Index>(n) - 2, static_cast<Eigen::Index>(n) - 1};
-  z_ = Eigen::Matrix<double, Eigen::Dynamic, 4>::Zero(static_cast<Eigen::Index>(n), 4);
-  for (int c = 0; c < 4; ++c) {
-    z_(idx[c], c) = 1.0;
-    Eigen::VectorXd col = z_.col(c);
-    banded_solve(col.data());
-    z_.col(c) = col;
-  }
+  // Z = B⁻¹U: row-major storage is exactly the interleaved layout of banded_solve<4>.
+  Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::RowMajor> z =
+      Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::RowMajor>::Zero(static_cast<Eigen::Index>(n), 4);
+  for (int c = 0; c < 4; ++c) z(idx[c], c) = 1.0;
+  banded_solve<4>(z.data());
+  z_ = z;
   Eigen::Matrix4d k = Eigen::Matrix4d::Zero();
   k(0, 2) = k(2, 0) = f;  // M(0, n−2)
   k(0, 3) = k(3, 0) = e;  // M(0, n−1)
@@ -68,12 +67,17 @@ CyclicPentadiagonal::CyclicPentadiagonal(std::size_t n, double d, double e, doub
   g_ = lu.solve(k);
 }
 
+template <int K>
 void CyclicPentadiagonal::banded_solve(double* r) const {
-  const std::size_t n = n_;
-  for (std::size_t i = 1; i < n; ++i) r[i] -= l1_[i] * r[i - 1] + (i >= 2 ? l2_[i] * r[i - 2] : 0.0);
-  for (std::size_t i = 0; i < n; ++i) r[i] *= dinv_[i];
-  for (std::size_t i = n - 1; i-- > 0;)
-    r[i] -= l1_[i + 1] * r[i + 1] + (i + 2 < n ? l2_[i + 2] * r[i + 2] : 0.0);
+  const std::size_t n = n_;  // ≥ 5 here
+  for (int k = 0; k < K; ++k) r[K + k] -= l1_[1] * r[k];
+  for (std::size_t i = 2; i < n; ++i)
+    for (int k = 0; k < K; ++k) r[i * K + k] -= l1_[i] * r[(i - 1) * K + k] + l2_[i] * r[(i - 2) * K + k];
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < K; ++k) r[i * K + k] *= dinv_[i];
+  for (int k = 0; k < K; ++k) r[(n - 2) * K + k] -= l1_[n - 1] * r[(n - 1) * K + k];
+  for (std::size_t i = n - 2; i-- > 0;)
+    for (int k = 0; k < K; ++k) r[i * K + k] -= l1_[i + 1] * r[(i + 1) * K + k] + l2_[i + 2] * r[(i + 2) * K + k];
 }
 
 void CyclicPentadiagonal::solve(Eigen::Ref<Eigen::VectorXd> rhs) const {
@@ -84,11 +88,31 @@ void CyclicPentadiagonal::solve(Eigen::Ref<Eigen::VectorXd> rhs) const {
     rhs = x;
     return;
   }
-  banded_solve(rhs.data());
+  banded_solve<1>(rhs.data());
   const Eigen::Index m = static_cast<Eigen::Index>(n_);
   const Eigen::Vector4d uy(rhs[0], rhs[1], rhs[m - 2], rhs[m - 1]);
   const Eigen::Vector4d w = g_ * uy;
   rhs.noalias() -= z_ * w;
+}
+
+void CyclicPentadiagonal::solve(Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> y) const {
+  if (static_cast<std::size_t>(x.size()) != n_ || static_cast<std::size_t>(y.size()) != n_)
+    throw std::invalid_argument("CyclicPentadiagonal::solve: rhs size mismatch");
+  if (n_ < 5) {
+    solve(x);
+    solve(y);
+    return;
+  }
+  const Eigen::Index m = static_cast<Eigen::Index>(n_);
+  Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> xy(m, 2);
+  xy.col(0) = x;
+  xy.col(1) = y;
+  banded_solve<2>(xy.data());
+  Eigen::Matrix<double, 4, 2> uy;
+  uy << xy.row(0), xy.row(1), xy.row(m - 2), xy.row(m - 1);
+  const Eigen::Matrix<double, 4, 2> w = g_ * uy;
+  x.noalias() = xy.col(0) - z_ * w.col(0);
+  y.noalias() = xy.col(1) - z_ * w.col(1);
 }
 
 QuadraticSpline2D::Axis QuadraticSpline2D::make_axis(std::size_t m) {
@@ -127,35 +151,60 @@ std::size_t QuadraticSpline2D::Axis::basis(double x, double b[3], double db[3]) 
 }
 
 namespace {
-/// Solves a tridiagonal system (bands lo, di, up) in place for data[j·step], j < m.
-void thomas(const std::vector<double>& lo, const std::vector<double>& di, const std::vector<double>& up,
-            double* data, std::size_t m, std::size_t step) {
-  std::vector<double> cp(m), dp(m);
-  cp[0] = up[0] / di[0];
-  dp[0] = data[0] / di[0];
-  for (std::size_t j = 1; j < m; ++j) {
-    const double den = di[j] - lo[j] * cp[j - 1];
-    cp[j] = up[j] / den;
-    dp[j] = (data[j * step] - lo[j] * dp[j - 1]) / den;
+/// The Thomas algorithm's elimination for one tridiagonal matrix (bands lo, di, up), which
+/// every line of an axis shares: computed once per axis, applied to all lines.
+struct Thomas {
+  std::vector<double> lo, cp, den;
+  Thomas(const std::vector<double>& l, const std::vector<double>& di, const std::vector<double>& up)
+      : lo(l), cp(di.size()), den(di.size()) {
+    const std::size_t m = di.size();
+    den[0] = di[0];
+    cp[0] = up[0] / di[0];
+    for (std::size_t j = 1; j < m; ++j) {
+      den[j] = di[j] - lo[j] * cp[j - 1];
+      cp[j] = up[j] / den[j];
+    }
   }
-  data[(m - 1) * step] = dp[m - 1];
-  for (std::size_t j = m - 1; j-- > 0;) data[j * step] = dp[j] - cp[j] * data[(j + 1) * step];
-}
+  /// One line data[j·step], j < m, in place.
+  void solve_line(double* data, std::size_t step) const {
+    const std::size_t m = den.size();
+    data[0] = data[0] / den[0];
+    for (std::size_t j = 1; j < m; ++j) data[j * step] = (data[j * step] - lo[j] * data[(j - 1) * step]) / den[j];
+    for (std::size_t j = m - 1; j-- > 0;) data[j * step] = data[j * step] - cp[j] * data[(j + 1) * step];
+  }
+  /// Every column of a row-major rows × cols block at once (rows == m): the same
+  /// operations as solve_line per column, swept row by row so the inner loop is contiguous.
+  void solve_columns(double* data, std::size_t cols) const {
+    const std::size_t m = den.size();
+    for (std::size_t c = 0; c < cols; ++c) data[c] = data[c] / den[0];
+    for (std::size_t j = 1; j < m; ++j) {
+      double* row = data + j * cols;
+      const double* prev = row - cols;
+      for (std::size_t c = 0; c < cols; ++c) row[c] = (row[c] - lo[j] * prev[c]) / den[j];
+    }
+    for (std::size_t j = m - 1; j-- > 0;) {
+      double* row = data + j * cols;
+      const double* next = row + cols;
+      for (std::size_t c = 0; c < cols; ++c) row[c] = row[c] - cp[j] * next[c];
+    }
+  }
+};
 
 }  // namespace
 
 QuadraticSpline2D::QuadraticSpline2D(const core::Grid<double>& image) {
-  const std::size_t rows = image.rows(), cols = image.cols();
-  if (rows < 3 || cols < 3 || image.values.size() != rows * cols)
-    throw std::invalid_argument("QuadraticSpline2D: image must be at least 3x3");
+  if (image.values.size() != image.rows() * image.cols())
+    throw std::invalid_argument("QuadraticSpline2D: image values do not match its shape");
+  assign(image.values.data(), image.rows(), image.cols(), 1.0);
+}
+
+void QuadraticSpline2D::assign(const double* values, std::size_t rows, std::size_t cols, double scale) {
+  if (rows < 3 || cols < 3) throw std::invalid_argument("QuadraticSpline2D: image must be at least 3x3");
   ax_ = make_axis(cols);
   ay_ = make_axis(rows);
-  std::vector<double> lo, di, up;
   // Bands of an axis's collocation matrix: row j holds B_{j−1}, B_j, B_{j+1} at x = j.
   auto collocation = [&](const Axis& a) {
-    lo.assign(a.m, 0.0);
-    di.assign(a.m, 0.0);
-    up.assign(a.m, 0.0);
+    std::vector<double> lo(a.m, 0.0), di(a.m, 0.0), up(a.m, 0.0);
     for (std::size_t j = 0; j < a.m; ++j) {
       double b[3], db[3];
       const std::size_t l = a.basis(static_cast<double>(j), b, db);
@@ -167,12 +216,13 @@ QuadraticSpline2D::QuadraticSpline2D(const core::Grid<double>& image) {
         else if (b[k] != 0.0) throw std::logic_error("QuadraticSpline2D: collocation not tridiagonal");
       }
     }
+    return Thomas(lo, di, up);
   };
-  c_ = image.values;
-  collocation(ax_);
-  for (std::size_t r = 0; r < rows; ++r) thomas(lo, di, up, c_.data() + r * cols, cols, 1);
-  collocation(ay_);
-  for (std::size_t c = 0; c < cols; ++c) thomas(lo, di, up, c_.data() + c, rows, cols);
+  c_.resize(rows * cols);
+  for (std::size_t i = 0; i < rows * cols; ++i) c_[i] = scale * values[i];
+  const Thomas tx = collocation(ax_);
+  for (std::size_t r = 0; r < rows; ++r) tx.solve_line(c_.data() + r * cols, 1);
+  collocation(ay_).solve_columns(c_.data(), cols);
 }
 
 Eigen::Vector2d QuadraticSpline2D::gradient(double x, double y) const {

@@ -26,9 +26,14 @@ class CyclicPentadiagonal {
   std::size_t size() const { return n_; }
   /// Solves in place: on return rhs holds x with M x = rhs_in. rhs.size() == size().
   void solve(Eigen::Ref<Eigen::VectorXd> rhs) const;
+  /// Both coordinates of a snake at once: the two substitution chains interleaved, so
+  /// their latencies overlap (the solve is latency-bound, not arithmetic-bound).
+  void solve(Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> y) const;
 
  private:
-  void banded_solve(double* r) const;  // r ← B⁻¹ r
+  /// r ← B⁻¹ r for K right-hand sides stored interleaved, r[i·K + k].
+  template <int K>
+  void banded_solve(double* r) const;
   std::size_t n_ = 0;
   std::vector<double> dinv_, l1_, l2_;  // B = L D Lᵀ: L(i,i-1) = l1[i], L(i,i-2) = l2[i]
   Eigen::Matrix<double, Eigen::Dynamic, 4> z_;  // B⁻¹ U
@@ -43,8 +48,12 @@ class CyclicPentadiagonal {
 /// solves. Points outside [0, cols−1] × [0, rows−1] are clamped (FITPACK fpbisp).
 class QuadraticSpline2D {
  public:
+  QuadraticSpline2D() = default;
   /// image in pixel frame (row = y, col = x); rows, cols ≥ 3. Throws std::invalid_argument.
   explicit QuadraticSpline2D(const core::Grid<double>& image);
+  /// Refits to scale · values (rows × cols, row-major), reusing this object's storage, so a
+  /// thread fitting many snakes does not fault in a fresh coefficient grid each time.
+  void assign(const double* values, std::size_t rows, std::size_t cols, double scale);
   /// (∂s/∂x, ∂s/∂y) at pixel coordinates (x = col, y = row).
   Eigen::Vector2d gradient(double x, double y) const;
 

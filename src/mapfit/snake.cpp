@@ -14,6 +14,8 @@
 #include "isense/core/error_criterion.hpp"
 #include "isense/core/raster.hpp"
 #include "mapfit/cyclic_banded.hpp"
+#include "mapfit/snake_error.hpp"
+#include "mapfit/snake_potential.hpp"
 
 namespace isense::mapfit {
 
@@ -144,11 +146,7 @@ Eigen::MatrixX2d initial_curve(const core::PointSet& map, const SnakeOptions& o,
   return p;
 }
 
-/// E(S, M) of Eq. (2.17), pixels: snake points S against map points M.
-double snake_error(const Eigen::MatrixX2d& snake_px, const core::PointSet& map_px) {
-  const core::PointSet s = snake_px;
-  return core::error_criterion(s, map_px).error;
-}
+using detail::SnakeErrorCriterion;
 
 struct Evolution {
   Eigen::MatrixX2d best, last;
@@ -160,13 +158,13 @@ struct Evolution {
 
 /// Records E for iteration n (if due: n = 0, every error_every-th, the last); returns
 /// true when the threshold stops the run.
-bool record(Evolution& ev, const Eigen::MatrixX2d& p, const core::PointSet& map_px, int n,
+bool record(Evolution& ev, const Eigen::MatrixX2d& p, const SnakeErrorCriterion& error, int n,
             const SnakeOptions& o, double resolution) {
   if (n != 0 && n != o.iterations && n % o.error_every != 0) {
     ev.history.push_back(std::numeric_limits<double>::quiet_NaN());
     return false;
   }
-  const double e = snake_error(p, map_px);
+  const double e = error(p);
   ev.history.push_back(e);
   if (n == 0 || e < ev.best_error) {
     ev.best_error = e;
@@ -177,25 +175,24 @@ bool record(Evolution& ev, const Eigen::MatrixX2d& p, const core::PointSet& map_
 }
 
 /// Thesis mode: Eqs. (2.10)–(2.11) then re-spacing, §2.3.1.
-Evolution evolve_thesis(Eigen::MatrixX2d p, const core::DistanceSampler& u, const core::PointSet& map_px,
+Evolution evolve_thesis(Eigen::MatrixX2d p, const detail::SnakePotential& u, const SnakeErrorCriterion& error,
                         const SnakeOptions& o, double resolution) {
   Evolution ev;
   const double d = 2 * o.alpha + 6 * o.beta + o.gamma, e = -o.alpha - 4 * o.beta, f = o.beta;
   detail::CyclicPentadiagonal solver;
   Eigen::VectorXd rx, ry;
-  if (record(ev, p, map_px, 0, o, resolution)) ev.termination = SnakeTermination::kErrorThreshold;
+  if (record(ev, p, error, 0, o, resolution)) ev.termination = SnakeTermination::kErrorThreshold;
   for (int n = 1; n <= o.iterations && ev.termination == SnakeTermination::kIterationLimit; ++n) {
     const auto m = static_cast<std::size_t>(p.rows());
     if (solver.size() != m) solver = detail::CyclicPentadiagonal(m, d, e, f);
     rx.resize(p.rows());
     ry.resize(p.rows());
     for (Eigen::Index i = 0; i < p.rows(); ++i) {
-      const core::FieldSample s = u.sample(p(i, 0), p(i, 1));
-      rx[i] = o.gamma * p(i, 0) - o.kappa * s.d_dx;
-      ry[i] = o.gamma * p(i, 1) - o.kappa * s.d_dy;
+      const Eigen::Vector2d g = u.gradient(p(i, 0), p(i, 1));
+      rx[i] = o.gamma * p(i, 0) - o.kappa * g.x();
+      ry[i] = o.gamma * p(i, 1) - o.kappa * g.y();
     }
-    solver.solve(rx);
-    solver.solve(ry);
+    solver.solve(rx, ry);
     p.col(0) = rx;
     p.col(1) = ry;
     respace_closed_curve(p, o.min_spacing, o.max_spacing);
@@ -205,23 +202,24 @@ Evolution evolve_thesis(Eigen::MatrixX2d p, const core::DistanceSampler& u, cons
       ev.termination = SnakeTermination::kCollapsed;
       break;
     }
-    if (record(ev, p, map_px, n, o, resolution)) ev.termination = SnakeTermination::kErrorThreshold;
+    if (record(ev, p, error, n, o, resolution)) ev.termination = SnakeTermination::kErrorThreshold;
   }
   ev.last = std::move(p);
   return ev;
 }
 
 /// scikit-image 0.19 active_contour, boundary_condition="periodic", on image −κU.
-Evolution evolve_skimage(Eigen::MatrixX2d p, const core::Grid<double>& image, const core::PointSet& map_px,
+Evolution evolve_skimage(Eigen::MatrixX2d p, const detail::SnakePotential& u, const SnakeErrorCriterion& error,
                          const SnakeOptions& o, double resolution) {
   Evolution ev;
-  const detail::QuadraticSpline2D spline(image);
+  thread_local detail::QuadraticSpline2D spline;
+  spline.assign(u.values().data(), u.rows(), u.cols(), -o.kappa);  // image = −κU: skimage's +∇image = −κ∇U
   const std::size_t m = static_cast<std::size_t>(p.rows());
   const detail::CyclicPentadiagonal solver(m, 2 * o.alpha + 6 * o.beta + o.gamma, -o.alpha - 4 * o.beta, o.beta);
   constexpr int kOrder = 10;  // skimage's convergence_order
   std::vector<Eigen::MatrixX2d> save(kOrder);
   Eigen::VectorXd xn(p.rows()), yn(p.rows());
-  record(ev, p, map_px, 0, o, resolution);
+  record(ev, p, error, 0, o, resolution);
   for (int i = 0; i < o.iterations; ++i) {
     for (Eigen::Index k = 0; k < p.rows(); ++k) {
       const Eigen::Vector2d g = spline.gradient(p(k, 0), p(k, 1));
@@ -236,7 +234,7 @@ Evolution evolve_skimage(Eigen::MatrixX2d p, const core::Grid<double>& image, co
     }
     ev.iterations = i + 1;
     const bool due = (i + 1) % o.error_every == 0 || i + 1 == o.iterations;
-    ev.history.push_back(due ? snake_error(p, map_px) : std::numeric_limits<double>::quiet_NaN());
+    ev.history.push_back(due ? error(p) : std::numeric_limits<double>::quiet_NaN());
     const int j = i % (kOrder + 1);
     if (j < kOrder) {
       save[static_cast<std::size_t>(j)] = p;
@@ -250,7 +248,7 @@ Evolution evolve_skimage(Eigen::MatrixX2d p, const core::Grid<double>& image, co
     }
   }
   ev.best_iteration = ev.iterations;  // skimage returns its last iterate
-  if (std::isnan(ev.history.back())) ev.history.back() = snake_error(p, map_px);
+  if (std::isnan(ev.history.back())) ev.history.back() = error(p);
   ev.best_error = ev.history.back();
   ev.best = ev.last = std::move(p);
   return ev;
@@ -283,22 +281,16 @@ SnakeResult fit_snake(const core::PointSet& map_points, const SnakeOptions& opti
   const Eigen::MatrixX2d p0 = initial_curve(map_points, options, init, out.grid, circle);
 
   // Potential U, Eq. (2.7): EDT of the rasterized map points, in pixels.
-  core::RasterizeOptions ro;
-  ro.outside = core::RasterizeOptions::Outside::kThrow;
-  const core::RasterizeResult raster = core::rasterize(map_points, out.grid, ro);
-  core::DistanceTransformResult dt = core::distance_transform(raster.occupied);
-  dt.distance.geometry = core::GridGeometry::pixels(out.grid.rows, out.grid.cols);
+  detail::SnakePotential& u = detail::SnakePotential::for_this_thread();
+  u.build(map_points, out.grid);
   out.seconds_distance_map = seconds_since(t0);
-  const core::PointSet map_px = to_px(out.grid, map_points);
+  const SnakeErrorCriterion error(to_px(out.grid, map_points));
 
   Evolution ev;
   if (options.skimage_compatible) {
-    core::Grid<double> image = dt.distance;
-    for (double& v : image.values) v *= -options.kappa;  // image = −κU: skimage's +∇image = −κ∇U
-    ev = evolve_skimage(p0, image, map_px, options, res);
+    ev = evolve_skimage(p0, u, error, options, res);
   } else {
-    const core::DistanceSampler u(std::move(dt.distance));
-    ev = evolve_thesis(p0, u, map_px, options, res);
+    ev = evolve_thesis(p0, u, error, options, res);
   }
   const bool use_best = options.keep_best && !options.skimage_compatible;
   const Eigen::MatrixX2d& chosen = use_best ? ev.best : ev.last;
@@ -307,7 +299,7 @@ SnakeResult fit_snake(const core::PointSet& map_points, const SnakeOptions& opti
   out.iterations = ev.iterations;
   out.best_iteration = use_best ? ev.best_iteration : ev.iterations;
   out.error_px = use_best ? ev.best_error
-                          : (std::isnan(ev.history.back()) ? snake_error(chosen, map_px) : ev.history.back());
+                          : (std::isnan(ev.history.back()) ? error(chosen) : ev.history.back());
   out.error = out.error_px * res;
   out.error_history_px = std::move(ev.history);
   out.termination = ev.termination;

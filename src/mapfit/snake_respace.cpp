@@ -8,22 +8,25 @@ namespace isense::mapfit {
 namespace {
 
 double gap(const Eigen::MatrixX2d& p, Eigen::Index i, Eigen::Index j) {
-  return (p.row(i) - p.row(j)).norm();
+  const double dx = p(i, 0) - p(j, 0), dy = p(i, 1) - p(j, 1);
+  return std::sqrt(dx * dx + dy * dy);
 }
 
 /// Keeps the first point, then each point at least min_spacing from the last kept one;
-/// finally drops kept points too close to the first (the closing gap).
+/// finally drops kept points too close to the first (the closing gap). In place.
 bool delete_close(Eigen::MatrixX2d& p, double min_spacing) {
   const Eigen::Index n = p.rows();
   if (n < 2) return false;
-  std::vector<Eigen::Index> keep{0};
+  Eigen::Index kept = 1;  // p.row(0 .. kept) are the kept points, compacted
   for (Eigen::Index i = 1; i < n; ++i)
-    if (gap(p, i, keep.back()) >= min_spacing) keep.push_back(i);
-  while (keep.size() > 1 && gap(p, keep.back(), 0) < min_spacing) keep.pop_back();
-  if (static_cast<Eigen::Index>(keep.size()) == n) return false;
-  Eigen::MatrixX2d out(static_cast<Eigen::Index>(keep.size()), 2);
-  for (std::size_t k = 0; k < keep.size(); ++k) out.row(static_cast<Eigen::Index>(k)) = p.row(keep[k]);
-  p = std::move(out);
+    if (gap(p, i, kept - 1) >= min_spacing) {
+      p(kept, 0) = p(i, 0);
+      p(kept, 1) = p(i, 1);
+      ++kept;
+    }
+  while (kept > 1 && gap(p, kept - 1, 0) < min_spacing) --kept;
+  if (kept == n) return false;
+  p.conservativeResize(kept, 2);
   return true;
 }
 
@@ -32,22 +35,30 @@ bool delete_close(Eigen::MatrixX2d& p, double min_spacing) {
 bool insert_far(Eigen::MatrixX2d& p, double max_spacing) {
   const Eigen::Index n = p.rows();
   if (n < 2) return false;
-  std::vector<Eigen::RowVector2d> out;
-  out.reserve(static_cast<std::size_t>(n) * 2);
-  bool changed = false;
+  Eigen::Index extra = 0;
   for (Eigen::Index i = 0; i < n; ++i) {
-    const Eigen::RowVector2d a = p.row(i);
-    const Eigen::RowVector2d b = p.row((i + 1) % n);
-    out.push_back(a);
-    const double g = (b - a).norm();
+    const double g = gap(p, i, (i + 1) % n);
+    if (g > max_spacing) extra += static_cast<Eigen::Index>(std::ceil(g / max_spacing)) - 1;
+  }
+  if (extra == 0) return false;
+  Eigen::MatrixX2d out(n + extra, 2);
+  Eigen::Index at = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Eigen::Index j = (i + 1) % n;
+    out(at, 0) = p(i, 0);
+    out(at, 1) = p(i, 1);
+    ++at;
+    const double g = gap(p, i, j);
     if (g <= max_spacing) continue;
     const auto parts = static_cast<int>(std::ceil(g / max_spacing));
-    for (int k = 1; k < parts; ++k) out.push_back(a + (b - a) * (static_cast<double>(k) / parts));
-    changed = changed || parts > 1;
+    for (int k = 1; k < parts; ++k) {
+      const double t = static_cast<double>(k) / parts;
+      out(at, 0) = p(i, 0) + (p(j, 0) - p(i, 0)) * t;
+      out(at, 1) = p(i, 1) + (p(j, 1) - p(i, 1)) * t;
+      ++at;
+    }
   }
-  if (!changed) return false;
-  p.resize(static_cast<Eigen::Index>(out.size()), 2);
-  for (std::size_t k = 0; k < out.size(); ++k) p.row(static_cast<Eigen::Index>(k)) = out[k];
+  p = std::move(out);
   return true;
 }
 

@@ -2,5 +2,7 @@
 target_sources(isense PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/snake.cpp
   ${CMAKE_CURRENT_LIST_DIR}/snake_respace.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/snake_potential.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/snake_error.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cyclic_banded.cpp
   ${CMAKE_CURRENT_LIST_DIR}/som.cpp)

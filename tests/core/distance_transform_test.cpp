@@ -89,6 +89,11 @@ TEST_P(EdtVersusBruteForce, ExactOnRandomGrids) {
       const DistanceTransformResult plain = distance_transform(grid, options);
       EXPECT_EQ(plain.nearest.size(), 0u);
       expect_matches(grid, ref, plain, what + " threads 2");
+      // The reusing variant, with buffers left over from a differently sized grid.
+      static std::vector<double> reused(17, -1.0);
+      static std::vector<std::int32_t> scratch(5, -1);
+      distance_map_into(grid, reused, scratch);
+      EXPECT_EQ(reused, plain.distance.values) << what << " distance_map_into";
     }
   }
 }
@@ -169,6 +174,10 @@ TEST(DistanceTransform, EmptyGridReportsNoFeaturesWithFiniteSentinel) {
       EXPECT_EQ(r.distance.values[i], std::sqrt(static_cast<double>(sentinel)));
       EXPECT_EQ(r.nearest.values[i], -1);
     }
+    std::vector<double> reused;
+    std::vector<std::int32_t> scratch;
+    distance_map_into(grid, reused, scratch);
+    EXPECT_EQ(reused, r.distance.values);
   }
 }
 

@@ -114,6 +114,24 @@ TEST(ErrorCriterion, MatchesBruteForceOnDegenerateAndClusteredSets) {
     }
 }
 
+TEST(ErrorCriterion, MatchesBruteForceForQueriesOnCellSidesAndOutsideTheBox) {
+  // The bucket grid stops once the query's distance to the scanned block's open sides
+  // exceeds the best found: queries exactly on cell boundaries, just inside and outside
+  // the points' box, and a curve with points on grid lines probe that bound.
+  PointSet curve(360, 2);
+  for (int i = 0; i < 360; ++i) {
+    const double t = 2 * 3.141592653589793 * i / 360;
+    curve.row(i) << std::round(40 * std::cos(t)), 25 * std::sin(t);
+  }
+  std::mt19937_64 rng(9);
+  std::uniform_int_distribution<int> k(-60, 60);
+  PointSet queries(2000, 2);
+  for (int i = 0; i < 2000; ++i) queries.row(i) << 0.5 * k(rng), 0.5 * k(rng);  // on a half-unit lattice
+  const auto r = error_criterion(queries, curve);
+  EXPECT_NEAR(r.a_to_b, brute_directed(queries, curve), kExact);
+  EXPECT_NEAR(r.b_to_a, brute_directed(curve, queries), kExact);
+}
+
 TEST(ErrorCriterion, PolylineDistancesGoToSegmentsNotVertices) {
   // Unit square as a closed polyline; A = its centre: A→B = 0.5 (to the edge midpoints,
   // not 0.5·√2 to the corners).

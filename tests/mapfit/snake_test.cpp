@@ -12,7 +12,12 @@
 #include <string>
 
 #include "isense/core/error.hpp"
+#include "isense/core/distance_transform.hpp"
+#include "isense/core/error_criterion.hpp"
+#include "isense/core/raster.hpp"
 #include "mapfit/cyclic_banded.hpp"
+#include "mapfit/snake_error.hpp"
+#include "mapfit/snake_potential.hpp"
 
 namespace isense::mapfit {
 namespace {
@@ -75,6 +80,59 @@ TEST(CyclicSolve, ThesisParametersAtThesisSize) {
   const Eigen::VectorXd expected = detail::dense_cyclic_pentadiagonal(n, d, e, f).ldlt().solve(rhs);
   detail::CyclicPentadiagonal(n, d, e, f).solve(rhs);
   EXPECT_LE((rhs - expected).lpNorm<Eigen::Infinity>(), kSolveTol);
+}
+
+TEST(CyclicSolve, TwoRightHandSidesEqualTwoSolves) {
+  for (const std::size_t n : {3u, 4u, 5u, 6u, 451u}) {
+    const double d = 2 * 4.2 + 6 * 0.6 + 0.6, e = -4.2 - 4 * 0.6, f = 0.6;
+    const detail::CyclicPentadiagonal solver(n, d, e, f);
+    Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(static_cast<Eigen::Index>(n), -3, 7).array().sin();
+    Eigen::VectorXd y = Eigen::VectorXd::LinSpaced(static_cast<Eigen::Index>(n), 5, -2).array().cos();
+    Eigen::VectorXd x1 = x, y1 = y;
+    solver.solve(x1);
+    solver.solve(y1);
+    solver.solve(x, y);
+    EXPECT_LE((x - x1).lpNorm<Eigen::Infinity>(), 1e-12) << "n=" << n;
+    EXPECT_LE((y - y1).lpNorm<Eigen::Infinity>(), 1e-12) << "n=" << n;
+  }
+}
+
+// ---- the fit's potential and error: equal to the core reference implementations ----
+TEST(SnakePotential, EqualsDistanceSamplerEverywhere) {
+  // Points on and off cell centres, in the interior, on the border rows/columns and
+  // outside the grid (clamped), against the general-purpose sampler.
+  const core::PointSet map = square_points(20.0, 1.3);
+  const core::GridGeometry g = core::grid_covering(map, 0.5, 3.0);
+  auto& u = detail::SnakePotential::for_this_thread();
+  u.build(map, g);
+  const auto dt = core::distance_transform(core::rasterize(map, g).occupied);
+  EXPECT_EQ(u.values(), dt.distance.values);
+  core::Grid<double> pixels = dt.distance;
+  pixels.geometry = core::GridGeometry::pixels(g.rows, g.cols);
+  const core::DistanceSampler reference(std::move(pixels));
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> x(-3.0, static_cast<double>(g.cols) + 2.0), y(-3.0, static_cast<double>(g.rows) + 2.0);
+  for (int i = 0; i < 2000; ++i) {
+    const double px = i < 8 ? (i % 2 ? 0.0 : static_cast<double>(g.cols - 1)) : x(rng);
+    const double py = i < 8 ? (i / 2 % 2 ? 0.0 : static_cast<double>(g.rows - 1)) : y(rng);
+    const core::FieldSample want = reference.sample(px, py);
+    const Eigen::Vector2d got = u.gradient(px, py);
+    EXPECT_EQ(got.x(), want.d_dx) << px << "," << py;
+    EXPECT_EQ(got.y(), want.d_dy) << px << "," << py;
+  }
+}
+
+TEST(SnakeErrorCriterion, EqualsErrorCriterion) {
+  std::mt19937 rng(13);
+  std::normal_distribution<double> n(0.0, 1.5);
+  const core::PointSet map = square_points(40.0, 0.7);
+  const detail::SnakeErrorCriterion error(map);
+  for (const double r : {5.0, 38.0, 70.0, 400.0}) {  // inside, on, outside the map, far away
+    Eigen::MatrixX2d snake = circle_points(3.0, -2.0, r, 97);
+    for (Eigen::Index i = 0; i < snake.rows(); ++i) snake.row(i) += Eigen::RowVector2d(n(rng), n(rng));
+    const core::PointSet s = snake;
+    EXPECT_NEAR(error(snake), core::error_criterion(s, map).error, 1e-12) << "r=" << r;
+  }
 }
 
 // ---- re-spacing ----------------------------------------------------------------

@@ -39,6 +39,14 @@ struct DistanceTransformResult {
 DistanceTransformResult distance_transform(const BinaryGrid& features,
                                            const DistanceTransformOptions& options = {});
 
+/// The distance map alone, equal to distance_transform(features).distance.values, written
+/// into `out` (resized to rows·cols) with `scratch` as the column pass's buffer. Both keep
+/// their storage across calls: for callers transforming many same-sized grids (one snake
+/// fit per parameter sample), where first-touch page faults of fresh buffers cost several
+/// times the transform itself. One thread. Throws std::invalid_argument for a malformed grid.
+void distance_map_into(const BinaryGrid& features, std::vector<double>& out,
+                       std::vector<std::int32_t>& scratch);
+
 /// Value and world-frame gradient of a scalar field at one point.
 struct FieldSample {
   double value = 0.0;
