@@ -19,6 +19,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/mapfit/sources.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sonar/sources.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/imu/sources.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/har/sources.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/pdr/sources.cmake)
 
 install(TARGETS isense EXPORT isenseTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

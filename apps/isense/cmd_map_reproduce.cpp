@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <limits>
@@ -18,6 +19,7 @@
 #include "isense/optim/grid_search.hpp"
 #include "isense/optim/pso.hpp"
 #include "isense/sonar/reproduction.hpp"
+#include "isense/sonar/scene.hpp"
 #include "isense/sonar/techniques.hpp"
 
 namespace isense::cli {
@@ -134,7 +136,14 @@ struct Errors {
 
 Errors errors(bool snake, const Maps& maps, const Eigen::VectorXd& p, std::uint64_t seed) {
   Errors r;
-  for (int k = 0; k < kMaps; ++k) r.fits[k] = fit(snake, maps.m[k], p, maps.pixel, seed);
+  for (int k = 0; k < kMaps; ++k) {
+    // Table 2.6's times: the median of three identical fits, so one scheduling hiccup
+    // does not make the table.
+    std::array<Fit, 3> runs;
+    for (auto& f : runs) f = fit(snake, maps.m[k], p, maps.pixel, seed);
+    std::sort(runs.begin(), runs.end(), [](const Fit& a, const Fit& b) { return a.seconds < b.seconds; });
+    r.fits[k] = runs[1];
+  }
   for (int k = 0; k < kMaps; ++k) {
     const auto& s = r.fits[k].curve;
     r.e[k] = {core::error_criterion(s, maps.m[0]).error / maps.pixel, core::error_criterion(s, r.fits[0].curve).error / maps.pixel,
@@ -152,6 +161,48 @@ std::string error_table(const char* title, const Errors& snake, const Errors& so
     s += fmt::format("| {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} |\n", k, label(k), snake.e[k][0], snake.e[k][1],
                      snake.e[k][2], som.e[k][0], som.e[k][1], som.e[k][2]);
   return s + "\n";
+}
+
+/// The three findings of Sec. 2.4 the issue asks to check, computed from the tables.
+std::string findings(const Maps& maps, const Errors& snake_grid, const Errors& snake_pso, const Errors& som_grid,
+                     const Errors& som_pso) {
+  // What keeps E(S₀ − M₀) above the thesis's 1.07 px: laser points a closed curve around
+  // the room cannot reach, i.e. those on the cylinder inside the room.
+  const sonar::Scene room = sonar::thesis_room();
+  std::vector<Eigen::Index> keep;
+  for (Eigen::Index i = 0; i < maps.m[0].rows(); ++i) {
+    bool on_cylinder = false;
+    for (const auto& c : room.cylinders)
+      on_cylinder = on_cylinder || (maps.m[0].row(i).transpose() - c.center).norm() < c.radius + 0.05;
+    if (!on_cylinder) keep.push_back(i);
+  }
+  core::PointSet walls(static_cast<Eigen::Index>(keep.size()), 2);
+  for (std::size_t j = 0; j < keep.size(); ++j) walls.row(static_cast<Eigen::Index>(j)) = maps.m[0].row(keep[j]);
+  const double e0_walls = core::error_criterion(snake_pso.fits[0].curve, walls).error / maps.pixel;
+  auto count_better = [](const Errors& a, const Errors& b) {
+    int n = 0;
+    for (int k = 1; k < kMaps; ++k) n += a.e[k][0] < b.e[k][0];
+    return n;
+  };
+  auto mean_e = [](const Errors& a) {
+    double m = 0;
+    for (int k = 1; k < kMaps; ++k) m += a.e[k][0];
+    return m / (kMaps - 1);
+  };
+  return fmt::format(
+      "## Findings of Sec. 2.4 on our data\n\n"
+      "- **E(S₀ − M₀) ≈ 1 px (thesis 1.07 px):** ours is {:.2f} px (grid) and {:.2f} px (PSO). The gap is the "
+      "cylinder inside the room: its {} laser points are up to a metre from any closed curve around the walls. "
+      "Without them the PSO snake's error is {:.2f} px. The rest is the rounded corners, the cater-corner opening "
+      "and the edge step, which the snake's bending stiffness bridges.\n"
+      "- **Snakes beat SOMs for most techniques:** E(S_k − M₀) is lower for the snake on {} of 8 maps with grid "
+      "parameters and on {} of 8 with PSO parameters.\n"
+      "- **PSO after grid sampling lowers the SOM errors:** the SOM's mean E(S_k − M₀) over the eight techniques goes "
+      "from {:.2f} px (grid) to {:.2f} px (PSO), lower on {} of 8 maps. For the snake it goes from {:.2f} to {:.2f} px. "
+      "PSO only lowers the *objective*, the mean over k = 0…8, so individual maps can get worse.\n\n",
+      snake_grid.e[0][0], snake_pso.e[0][0], maps.m[0].rows() - walls.rows(), e0_walls, count_better(snake_grid, som_grid),
+      count_better(snake_pso, som_pso), mean_e(som_grid), mean_e(som_pso), count_better(som_pso, som_grid), mean_e(snake_grid),
+      mean_e(snake_pso));
 }
 
 std::string reproduce_mapfit(const MapfitReproductionOptions& o) {
@@ -181,12 +232,22 @@ std::string reproduce_mapfit(const MapfitReproductionOptions& o) {
   s += "## Tables 2.4 and 2.5: errors (pixels)\n\nThe thesis's E(S₀ − M₀) is 1.07 px.\n\n";
   s += error_table("Table 2.4: grid-sampled parameters", snake_grid, som_grid);
   s += error_table("Table 2.5: PSO parameters", snake_pso, som_pso);
+  s += findings(maps, snake_grid, snake_pso, som_grid, som_pso);
   s += "## Table 2.6: map points and times (grid parameters)\n\n| k | method | map points | distance map (s) | snake fit (s) | SOM (s) |\n"
        "|---|---|---|---|---|---|\n";
   for (int k = 0; k < kMaps; ++k)
     s += fmt::format("| {} | {} | {} | {:.4f} | {:.4f} | {:.4f} |\n", k, label(k), maps.m[k].rows(), snake_grid.fits[k].seconds_distance_map,
                      snake_grid.fits[k].seconds, som_grid.fits[k].seconds);
-  s += "\nThe thesis's MATLAB took ≈ 93 s per snake fit and 64 ms per map point for the SOM.\n";
+  double snake_total = 0, som_total = 0, som_points = 0;
+  for (int k = 0; k < kMaps; ++k) {
+    snake_total += snake_grid.fits[k].seconds;
+    som_total += som_grid.fits[k].seconds;
+    som_points += static_cast<double>(maps.m[k].rows());
+  }
+  s += fmt::format("\nMedian of three fits each, one thread. Ours: {:.1f} ms per snake fit and {:.1f} µs per map point for "
+                   "the SOM on average; the thesis's MATLAB (1.8 GHz dual core) took ≈ 93 s per snake fit and 64 ms per map "
+                   "point for the SOM.\n",
+                   1e3 * snake_total / kMaps, 1e6 * som_total / som_points);
   if (!o.figures_dir.empty()) {
     s += "\n## Figures (PSO parameters)\n\n";
     for (int k = 0; k < kMaps; ++k) {

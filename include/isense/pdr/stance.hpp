@@ -1,0 +1,44 @@
+#pragma once
+/// Zero-velocity (stance) detection on a foot-mounted unit (Sec. 5.3.1, Eq. 5.2), and the
+/// detectors Skog et al. (2010) compare: acceleration moving variance, acceleration
+/// magnitude, angular-rate energy and the SHOE/GLRT detector.
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "isense/pdr/recording.hpp"
+
+namespace isense::pdr {
+
+enum class StanceDetector {
+  kAngularRate,     ///< |ω(k)| ≤ Ω_T, Eq. (5.2) — the thesis's choice
+  kAccelVariance,   ///< moving variance of f over W samples ≤ γ_var (Skog et al. 2010)
+  kAccelMagnitude,  ///< mean over W of (|f| − g)² ≤ γ_mag (Skog et al. 2010)
+  kShoe,            ///< the GLRT "SHOE" statistic ≤ γ_shoe (Skog et al. 2010)
+};
+StanceDetector stance_detector_from_string(std::string_view name);  ///< "angular-rate", "accel-variance", "accel-magnitude", "shoe"
+const char* to_string(StanceDetector d);
+
+struct StanceOptions {
+  StanceDetector detector = StanceDetector::kAngularRate;
+  double angular_rate_threshold = 1.0;  ///< Ω_T, rad/s (Table 5.3)
+  /// Median filter length, samples (odd; 1 = none). The thesis applies "a median filter"
+  /// against 0-1-0 / 1-0-1 flicker without giving its length: 0.11 s at 100 Hz.
+  int median_window = 11;
+  int window = 3;                    ///< W, samples, of the Skog detectors (OpenShoe default)
+  double sigma_accel = 0.01;         ///< σ_a, m/s², SHOE noise weight (Skog et al. 2010)
+  double sigma_gyro = 0.1 * 3.14159265358979323846 / 180.0;  ///< σ_ω, rad/s (Skog et al. 2010)
+  double shoe_threshold = 3e5;       ///< γ of SHOE (OpenShoe default)
+  double accel_variance_threshold = 0.3;   ///< (m/s²)², moving variance of |f| components
+  double accel_magnitude_threshold = 0.25; ///< (m/s²)², mean (|f| − g)²
+  double gravity = 9.81;             ///< m/s², for the magnitude and SHOE detectors
+  void Validate() const;             ///< throws core::OptionError naming the field
+};
+
+/// 1 where the foot is in stance (zero velocity), after the median filter.
+std::vector<std::uint8_t> detect_stance(const UnitRecording& foot, const StanceOptions& options = {});
+
+/// Running median of a 0/1 signal over an odd window (edges use the available samples).
+std::vector<std::uint8_t> median_filter(const std::vector<std::uint8_t>& x, int window);
+
+}  // namespace isense::pdr

@@ -1,0 +1,10 @@
+# pdr: pedestrian dead reckoning with activity-switch position updates (thesis Ch. 5).
+target_sources(isense PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/recording.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/switch_map.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/quaternion.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/stance.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/dead_reckoning.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/activity.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/smoother.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/path_error.cpp)

@@ -1,0 +1,106 @@
+#include "isense/pdr/stance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "isense/core/error.hpp"
+
+namespace isense::pdr {
+
+StanceDetector stance_detector_from_string(std::string_view name) {
+  if (name == "angular-rate") return StanceDetector::kAngularRate;
+  if (name == "accel-variance") return StanceDetector::kAccelVariance;
+  if (name == "accel-magnitude") return StanceDetector::kAccelMagnitude;
+  if (name == "shoe") return StanceDetector::kShoe;
+  throw core::OptionError("stance detector", "unknown \"" + std::string(name) +
+                                                 "\" (angular-rate, accel-variance, accel-magnitude, shoe)");
+}
+
+const char* to_string(StanceDetector d) {
+  switch (d) {
+    case StanceDetector::kAngularRate: return "angular-rate";
+    case StanceDetector::kAccelVariance: return "accel-variance";
+    case StanceDetector::kAccelMagnitude: return "accel-magnitude";
+    case StanceDetector::kShoe: return "shoe";
+  }
+  return "?";
+}
+
+void StanceOptions::Validate() const {
+  auto positive = [](double v, const char* f) {
+    if (!std::isfinite(v) || !(v > 0)) throw core::OptionError(f, "must be finite and > 0");
+  };
+  positive(angular_rate_threshold, "angular_rate_threshold");
+  if (median_window < 1 || median_window % 2 == 0) throw core::OptionError("median_window", "must be odd and >= 1");
+  if (window < 1) throw core::OptionError("window", "must be >= 1");
+  positive(sigma_accel, "sigma_accel");
+  positive(sigma_gyro, "sigma_gyro");
+  positive(shoe_threshold, "shoe_threshold");
+  positive(accel_variance_threshold, "accel_variance_threshold");
+  positive(accel_magnitude_threshold, "accel_magnitude_threshold");
+  positive(gravity, "gravity");
+}
+
+std::vector<std::uint8_t> median_filter(const std::vector<std::uint8_t>& x, int window) {
+  if (window < 1 || window % 2 == 0) throw core::OptionError("median_window", "must be odd and >= 1");
+  if (window == 1 || x.empty()) return x;
+  // For 0/1 data the median is a majority vote: a running count of ones.
+  const auto n = static_cast<std::ptrdiff_t>(x.size());
+  const std::ptrdiff_t h = window / 2;
+  std::vector<std::uint8_t> y(x.size());
+  std::ptrdiff_t ones = 0, lo = 0, hi = -1;  // current window [lo, hi]
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const std::ptrdiff_t a = std::max<std::ptrdiff_t>(0, i - h), b = std::min(n - 1, i + h);
+    while (hi < b) ones += x[static_cast<std::size_t>(++hi)];
+    while (lo < a) ones -= x[static_cast<std::size_t>(lo++)];
+    y[static_cast<std::size_t>(i)] = 2 * ones > (b - a + 1) ? 1 : 0;
+  }
+  return y;
+}
+
+std::vector<std::uint8_t> detect_stance(const UnitRecording& foot, const StanceOptions& o) {
+  o.Validate();
+  foot.Validate(to_string(foot.unit));
+  const Eigen::Index n = foot.time.size();
+  std::vector<std::uint8_t> raw(static_cast<std::size_t>(n), 0);
+  if (o.detector == StanceDetector::kAngularRate) {
+    for (Eigen::Index k = 0; k < n; ++k) raw[static_cast<std::size_t>(k)] = foot.gyro.row(k).norm() <= o.angular_rate_threshold;
+    return median_filter(raw, o.median_window);
+  }
+  // Skog et al. (2010): statistics over a window of W samples centred on k (clipped at
+  // the ends).
+  const Eigen::Index h = o.window / 2;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const Eigen::Index a = std::max<Eigen::Index>(0, k - h), b = std::min(n - 1, k - h + o.window - 1);
+    const double w = static_cast<double>(b - a + 1);
+    const Eigen::RowVector3d mean_f = foot.accel.middleRows(a, b - a + 1).colwise().mean();
+    double t = 0;
+    switch (o.detector) {
+      case StanceDetector::kAccelVariance:
+        for (Eigen::Index j = a; j <= b; ++j) t += (foot.accel.row(j) - mean_f).squaredNorm();
+        t /= w;
+        raw[static_cast<std::size_t>(k)] = t <= o.accel_variance_threshold;
+        break;
+      case StanceDetector::kAccelMagnitude:
+        for (Eigen::Index j = a; j <= b; ++j) t += std::pow(foot.accel.row(j).norm() - o.gravity, 2);
+        t /= w;
+        raw[static_cast<std::size_t>(k)] = t <= o.accel_magnitude_threshold;
+        break;
+      case StanceDetector::kShoe: {
+        const Eigen::RowVector3d up = mean_f.norm() > 0 ? Eigen::RowVector3d(mean_f / mean_f.norm()) : Eigen::RowVector3d::Zero();
+        for (Eigen::Index j = a; j <= b; ++j)
+          t += (foot.accel.row(j) - o.gravity * up).squaredNorm() / (o.sigma_accel * o.sigma_accel) +
+               foot.gyro.row(j).squaredNorm() / (o.sigma_gyro * o.sigma_gyro);
+        t /= w;
+        raw[static_cast<std::size_t>(k)] = t <= o.shoe_threshold;
+        break;
+      }
+      case StanceDetector::kAngularRate: break;
+    }
+  }
+  return median_filter(raw, o.median_window);
+}
+
+}  // namespace isense::pdr
