@@ -7,4 +7,9 @@ target_sources(isense PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/dead_reckoning.cpp
   ${CMAKE_CURRENT_LIST_DIR}/activity.cpp
   ${CMAKE_CURRENT_LIST_DIR}/smoother.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/path_error.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/path_error.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/ahrs.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/stairs.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/localize.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/truth_io.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/recording_io.cpp)

@@ -1,1 +1,2 @@
-isense_add_test(pdr_tests ${CMAKE_CURRENT_LIST_DIR}/pipeline_test.cpp)
+isense_add_test(pdr_tests ${CMAKE_CURRENT_LIST_DIR}/pipeline_test.cpp ${CMAKE_CURRENT_LIST_DIR}/quaternion_test.cpp
+                ${CMAKE_CURRENT_LIST_DIR}/ahrs_test.cpp ${CMAKE_CURRENT_LIST_DIR}/io_test.cpp)
