@@ -21,6 +21,7 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 bench: build
+	@scripts/install-deps.sh --bench
 	scripts/run-bench.sh $(BUILD)
 
 clean:

@@ -16,7 +16,9 @@
 //   snake-thesis-room                 the thesis fit (re-spacing, 250 steps, keep_best, E
 //                                     every iteration), §2.3.1
 //   snake-thesis-room-error-every-50  the same with E every 50th iteration
-//   som-thesis-room                   fit_som, thesis defaults, on the VT map points
+//   som-thesis-room                   fit_som, thesis defaults, on the VT map points; the
+//                                     R kohonen peer (bench/peers/som_kohonen.py) fits the
+//                                     same points from the same circle and compares E
 // Each time includes everything fit_snake/fit_som does (grid, rasterisation, EDT, E).
 //
 // Environment (scripts/run-bench.sh conventions), written on every run (cheap, and never
@@ -26,9 +28,15 @@
 //                             DIR/snake-thesis-room.laser.f64 laser points, world (x, y), N×2
 //                             DIR/snake-thesis-room.json      grid, parameters, initial snake
 //                                 (row, col) as skimage takes it
+//                             DIR/som-thesis-room.points.f64  VT map points, world (x, y), N×2
+//                             DIR/som-thesis-room.json        SomOptions of the benchmark, the
+//                                 initial circle (world), the seeds; laser = the file above
 //   ISENSE_BENCH_OUTPUTS=DIR  DIR/snake-thesis-room-skimage-100.json  our final snake
 //                                 (row, col) pixels after 100 and after 50 steps, and our
 //                                 E, for the peer's checks
+//                             DIR/som-thesis-room.json  our SOM curve and E vs the VT and the
+//                                 laser points for seeds 1..10, with the spacing constraint
+//                                 (the benchmark) and without (fixed neurons, as kohonen)
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -41,6 +49,7 @@
 
 #include "isense/core/atomic_file.hpp"
 #include "isense/core/distance_transform.hpp"
+#include "isense/core/error_criterion.hpp"
 #include "isense/core/raster.hpp"
 #include "isense/mapfit/snake.hpp"
 #include "isense/mapfit/som.hpp"
@@ -56,6 +65,7 @@ namespace {
 constexpr std::uint64_t kSeed = 20110701;  // SonarReproductionOptions' default, as sonar_benchmark
 constexpr int kSkimageIterations = 100;
 constexpr int kCheckIterations = 50;  // point-for-point check, before the chaotic regime
+constexpr int kSomSeeds = 10;  // seeds 1..kSomSeeds of the SOM comparison
 
 const sonar::SonarRun& thesis_run() {
   static const sonar::SonarRun run = sonar::simulate_run("thesis-room", {}, {}, {}, kSeed);
@@ -71,6 +81,20 @@ const core::PointSet& vt_points() {
 double vt_pixel() {
   static const double res = sonar::build_arc_map(thesis_run().echoes).geometry.resolution;
   return res;
+}
+
+/// The options of som-thesis-room: thesis defaults, spacing bounds in VT arc-map pixels.
+mapfit::SomOptions som_options() {
+  mapfit::SomOptions o;
+  o.units_per_pixel = vt_pixel();  // the spacing bounds are pixels of the 525×525 arc map
+  return o;
+}
+
+/// N×2 rows as [[x, y], …].
+nlohmann::json xy_pairs(const core::PointSet& p) {
+  nlohmann::json a = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < p.rows(); ++i) a.push_back({p(i, 0), p(i, 1)});
+  return a;
 }
 
 mapfit::SnakeOptions skimage_options() {
@@ -116,6 +140,48 @@ void write_inputs(const fs::path& dir) {
       {"kappa", s.kappa}, {"max_px_move", s.max_px_move}, {"convergence", s.convergence_px},
       {"iterations", s.iterations}, {"check_iterations", kCheckIterations}, {"init_snake_rc", rc_pairs(r0.points_px)}};
   core::write_file_atomic(dir / "snake-thesis-room.json", j.dump(1) + "\n");
+
+  const core::PointSet& vt = vt_points();
+  xy.clear();
+  for (Eigen::Index i = 0; i < vt.rows(); ++i) xy.insert(xy.end(), {vt(i, 0), vt(i, 1)});
+  write_doubles(dir / "som-thesis-room.points.f64", xy.data(), xy.size());
+  const mapfit::SomOptions so = som_options();
+  mapfit::SomOptions circle_only = so;
+  circle_only.epochs = 0;  // fit_som's initial circle, before any epoch or spacing step
+  const nlohmann::json js = {
+      {"points_file", "som-thesis-room.points.f64"}, {"points", vt.rows()},
+      {"laser_file", "snake-thesis-room.laser.f64"}, {"laser_points", laser.rows()},
+      {"format", "float64 little-endian N×2 row-major, world (x, y)"},
+      {"pixel", vt_pixel()}, {"neurons", so.neurons}, {"epochs", so.epochs}, {"lambda0", so.lambda0},
+      {"sigma0", so.sigma0}, {"k_lambda", so.k_lambda}, {"k_sigma", so.k_sigma}, {"closed", so.closed},
+      {"enforce_spacing", so.enforce_spacing}, {"min_spacing_px", so.min_spacing_px},
+      {"max_spacing_px", so.max_spacing_px}, {"units_per_pixel", so.units_per_pixel},
+      {"init_margin", so.init_margin}, {"seeds", kSomSeeds},
+      {"init_circle", xy_pairs(mapfit::fit_som(vt, circle_only).curve)}};
+  core::write_file_atomic(dir / "som-thesis-room.json", js.dump(1) + "\n");
+}
+
+/// Our SOM over seeds 1..kSomSeeds, with and without the spacing constraint, for the peer.
+void write_som_outputs(const fs::path& dir) {
+  const core::PointSet& vt = vt_points();
+  const core::PointSet& laser = thesis_run().laser;
+  nlohmann::json variants;
+  for (const bool spacing : {true, false}) {
+    nlohmann::json runs = nlohmann::json::array();
+    for (int s = 1; s <= kSomSeeds; ++s) {
+      mapfit::SomOptions o = som_options();
+      o.enforce_spacing = spacing;
+      o.seed = static_cast<std::uint64_t>(s);
+      const mapfit::SomResult r = mapfit::fit_som(vt, o);
+      const double e_laser = core::error_criterion(r.curve, laser).error;
+      runs.push_back({{"seed", s}, {"neurons", r.curve.rows()}, {"seconds", r.seconds}, {"error", r.error},
+                      {"error_px", r.error / vt_pixel()}, {"error_laser", e_laser},
+                      {"error_laser_px", e_laser / vt_pixel()}, {"curve", xy_pairs(r.curve)}});
+    }
+    variants[spacing ? "spacing" : "no_spacing"] = runs;
+  }
+  const nlohmann::json j = {{"pixel", vt_pixel()}, {"seeds", kSomSeeds}, {"runs", variants}};
+  core::write_file_atomic(dir / "som-thesis-room.json", j.dump(1) + "\n");
 }
 
 void BM_SnakeSkimage(benchmark::State& state) {
@@ -163,8 +229,7 @@ BENCHMARK_CAPTURE(BM_SnakeThesis, every50, 50)
 
 void BM_SomThesis(benchmark::State& state) {
   const core::PointSet& points = vt_points();
-  mapfit::SomOptions o;
-  o.units_per_pixel = vt_pixel();  // the spacing bounds are pixels of the 525×525 arc map
+  const mapfit::SomOptions o = som_options();
   mapfit::SomResult r;
   for (auto _ : state) {
     r = mapfit::fit_som(points, o);
@@ -173,6 +238,11 @@ void BM_SomThesis(benchmark::State& state) {
   state.counters["map_points"] = static_cast<double>(points.rows());
   state.counters["neurons"] = static_cast<double>(r.curve.rows());
   state.counters["error_px"] = r.error / vt_pixel();
+  static bool written = false;  // once per process: Google Benchmark calls this per repetition
+  if (const char* out = std::getenv("ISENSE_BENCH_OUTPUTS"); out && !written) {
+    write_som_outputs(out);
+    written = true;
+  }
 }
 BENCHMARK(BM_SomThesis)->Name("som-thesis-room")->Unit(benchmark::kMillisecond)->UseRealTime();
 

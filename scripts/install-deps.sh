@@ -10,6 +10,10 @@ pkgs=(
   libplplot-dev plplot-driver-cairo fonts-dejavu-core
   python3-numpy python3-scipy python3-sklearn libsvm-tools xz-utils
 )
+# `make bench` also needs the peers' packages (scripts/run-bench.sh).
+if [[ "${1:-}" == "--bench" ]]; then
+  pkgs+=(python3-skimage python3-pyswarms r-base-core r-cran-kohonen)
+fi
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

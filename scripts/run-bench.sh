@@ -14,7 +14,7 @@
 #      ISENSE_BENCH_OUTPUTS=BUILD_DIR/bench/outputs  our outputs, for the peer's checks
 #      ISENSE_BENCH_REPETITIONS=N                    repetitions; medians are reported
 #      ISENSE_THREADS=1, OMP/OPENBLAS/MKL_NUM_THREADS=1
-#  * A peer is a script run with $PEER_PYTHON (default /usr/bin/python3, Debian's, which
+#  * A peer (or several, space-separated) is a script run with $PEER_PYTHON (default /usr/bin/python3, Debian's, which
 #    has numpy, scipy and sklearn) after its program. It prints on stdout a JSON list
 #      [{"benchmark": NAME, "peer": "library version", "peer_seconds": MEDIAN, ...}]
 #    Extra fields (agree, accuracy, ...) are copied into results.json. A non-zero exit
@@ -28,7 +28,10 @@ REGISTRY=(
   # program                  | peer script (or -)       | targets
   "edt_benchmark             | bench/peers/edt_scipy.py | edt-*:ratio>=1.0"
   "error_criterion_benchmark | -                        | error-criterion-1e5:seconds<=0.1"
-  "mapfit_benchmark          | bench/peers/snake_skimage.py | snake-*-skimage-*:ratio>=20,som-thesis-room:seconds<=0.05,snake-thesis-room:seconds<=0.01"
+  "mapfit_benchmark          | bench/peers/snake_skimage.py bench/peers/som_kohonen.py | snake-*-skimage-*:ratio>=20,som-thesis-room:seconds<=0.05,snake-thesis-room:seconds<=0.01"
+  "mapfit_grid_benchmark     | -                        | snake-grid-1296-2threads:seconds<=15"
+  "optim_benchmark           | bench/peers/pso_pyswarms.py | pso-*:ratio>=5"
+  "pdr_benchmark             | -                        | pdr-localize-1h:seconds<=1"
   "sonar_benchmark           | -                        | sonar-simulate-thesis-room:seconds<=0.5,sonar-pm:seconds<=0.5,sonar-vt:seconds<=0.5,sonar-dm:seconds<=0.5,sonar-mp:seconds<=0.5,sonar-bu:seconds<=0.5,sonar-tbf:seconds<=0.5,sonar-atm-*:seconds<=2"
   "imu_benchmark             | bench/peers/allan_numpy.py | allan-4320000-decade15:ratio>=10,allan-1e7-octave-1thread:seconds<=0.2,imu-characterize-12h-9ch-2threads:seconds<=3"
   "har_features_benchmark    | -                        | har-features-9120-1thread:seconds<=2.0"
@@ -73,15 +76,17 @@ for line in "${REGISTRY[@]}"; do
     continue
   fi
   if [[ $peer != "-" ]]; then
-    echo "run-bench: peer $peer" >&2
-    peer_out=$RAW/$(basename "$peer" .py).json
-    "$PEER_PYTHON" "$ROOT/$peer" >"$peer_out"
-    rc=$?
-    if [[ $rc -ne 0 ]]; then
-      echo "run-bench: *** peer $peer exited $rc (failed check or error) ***" >&2
-      status=1
-    fi
-    [[ -s $peer_out ]] && peers+=("$peer_out")
+    for one in $peer; do  # several peers: space-separated
+      echo "run-bench: peer $one" >&2
+      peer_out=$RAW/$(basename "$one" .py).json
+      "$PEER_PYTHON" "$ROOT/$one" >"$peer_out"
+      rc=$?
+      if [[ $rc -ne 0 ]]; then
+        echo "run-bench: *** peer $one exited $rc (failed check or error) ***" >&2
+        status=1
+      fi
+      [[ -s $peer_out ]] && peers+=("$peer_out")
+    done
   fi
   IFS=',' read -ra ts <<<"$target_list"
   for t in "${ts[@]}"; do [[ -n $(trim "$t") ]] && targets+=(--target "$(trim "$t")"); done

@@ -9,7 +9,7 @@ add_executable(isense_cli
   har_json.cpp
   cmd_demo.cpp
   cmd_report.cpp
-  cmd_groups.cpp
+  cmd_pdr.cpp
   cmd_imu.cpp
   cmd_sonar.cpp
 )

@@ -28,7 +28,7 @@ void register_map_tune(CLI::App* map, Context& ctx);  ///< `map tune`, inside th
 void register_map_reproduce(CLI::App* map, Context& ctx);  ///< `map reproduce`
 void register_har(CLI::App& root, Context& ctx);
 void register_demo(CLI::App& root, Context& ctx);
-void register_groups(CLI::App& root, Context& ctx);
+void register_pdr(CLI::App& root, Context& ctx);
 void register_report(CLI::App& root, Context& ctx);
 void register_imu(CLI::App& root, Context& ctx);
 void register_sonar(CLI::App& root, Context& ctx);

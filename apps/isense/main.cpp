@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   register_report(app, ctx);
   register_sonar(app, ctx);
   register_imu(app, ctx);
-  register_groups(app, ctx);
+  register_pdr(app, ctx);
 
   try {
     app.parse(argc, argv);

@@ -37,6 +37,7 @@ void SnakeOptions::Validate() const {
     throw OptionError("max_spacing", "must be finite and >= 2 * min_spacing");
   if (error_threshold) finite_at_least(*error_threshold, 0.0, "error_threshold", false);
   if (error_every < 1) throw OptionError("error_every", "must be >= 1");
+  finite_at_least(max_point_growth, 0.0, "max_point_growth", false);
   finite_at_least(max_px_move, 0.0, "max_px_move", true);
   finite_at_least(convergence_px, 0.0, "convergence_px", false);
 }
@@ -47,6 +48,7 @@ const char* to_string(SnakeTermination t) {
     case SnakeTermination::kErrorThreshold: return "error below threshold";
     case SnakeTermination::kConverged: return "converged (skimage test)";
     case SnakeTermination::kCollapsed: return "collapsed (< 3 points)";
+    case SnakeTermination::kDiverged: return "diverged (point count exploded)";
   }
   return "unknown";
 }
@@ -181,6 +183,7 @@ Evolution evolve_thesis(Eigen::MatrixX2d p, const detail::SnakePotential& u, con
   const double d = 2 * o.alpha + 6 * o.beta + o.gamma, e = -o.alpha - 4 * o.beta, f = o.beta;
   detail::CyclicPentadiagonal solver;
   Eigen::VectorXd rx, ry;
+  const Eigen::Index n0 = p.rows();
   if (record(ev, p, error, 0, o, resolution)) ev.termination = SnakeTermination::kErrorThreshold;
   for (int n = 1; n <= o.iterations && ev.termination == SnakeTermination::kIterationLimit; ++n) {
     const auto m = static_cast<std::size_t>(p.rows());
@@ -200,6 +203,11 @@ Evolution evolve_thesis(Eigen::MatrixX2d p, const detail::SnakePotential& u, con
     if (p.rows() < 3) {
       ev.history.push_back(std::numeric_limits<double>::quiet_NaN());
       ev.termination = SnakeTermination::kCollapsed;
+      break;
+    }
+    if (o.max_point_growth > 0 && static_cast<double>(p.rows()) > o.max_point_growth * static_cast<double>(n0)) {
+      ev.history.push_back(std::numeric_limits<double>::quiet_NaN());
+      ev.termination = SnakeTermination::kDiverged;
       break;
     }
     if (record(ev, p, error, n, o, resolution)) ev.termination = SnakeTermination::kErrorThreshold;

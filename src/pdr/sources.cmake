@@ -12,4 +12,9 @@ target_sources(isense PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/stairs.cpp
   ${CMAKE_CURRENT_LIST_DIR}/localize.cpp
   ${CMAKE_CURRENT_LIST_DIR}/truth_io.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/recording_io.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/recording_io.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scenario.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/gait.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/simulator.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/path_figure.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/reproduction.cpp)

@@ -257,6 +257,21 @@ TEST(Snake, BadInputsThrow) {
 }
 
 // ---- skimage mode: invariants (the point-for-point check is a python script) ------
+TEST(Snake, UnstableStepStopsAsDivergedWithTheBestIterate) {
+  // γ ≪ κ: the explicit force step overshoots and re-spacing multiplies the points about
+  // 3× per step; without the growth limit this ran out of memory within ten steps.
+  const core::PointSet map = square_points(40.0, 0.7);
+  SnakeOptions o;
+  o.alpha = 1, o.beta = 1, o.gamma = 0.03, o.kappa = 7.2;
+  const SnakeResult r = fit_snake(map, o);
+  EXPECT_EQ(r.termination, SnakeTermination::kDiverged);
+  EXPECT_LT(r.iterations, 20);
+  EXPECT_TRUE(std::isfinite(r.error));
+  EXPECT_LE(r.points.rows(), 10 * 200);
+  o.max_point_growth = -1;
+  EXPECT_THROW(fit_snake(map, o), core::OptionError);
+}
+
 TEST(Snake, SkimageModeKeepsPointCount) {
   const core::PointSet map = circle_points(0, 0, 100, 720);
   SnakeOptions o;

@@ -29,6 +29,11 @@ struct SnakeOptions {
   /// keep_best and error_threshold see only the evaluated iterates. Not a change of the
   /// evolution, only of which iterate can be returned.
   int error_every = 1;
+  /// Stop (SnakeTermination::kDiverged) when re-spacing makes more points than this
+  /// multiple of the initial count: with γ small against κ the explicit force step κ/γ
+  /// overshoots, the curve crumples and re-spacing splits every gap (×3 per step). The
+  /// best iterate so far is still returned. 0 = no limit.
+  double max_point_growth = 10.0;
   /// Reproduce scikit-image 0.19 active_contour (periodic): fixed point count, no
   /// re-spacing, quadratic-spline force, tanh move cap, its convergence test. The
   /// potential is the same distance map U (image = −κU, w_line = 1, w_edge = 0).
@@ -38,7 +43,8 @@ struct SnakeOptions {
 
   /// Throws core::OptionError naming the field: α, β ≥ 0, γ, κ > 0 (finite), iterations ≥ 0,
   /// 0 < min_spacing, 2·min_spacing ≤ max_spacing (so one split of a long gap never
-  /// makes a short one), error_threshold finite ≥ 0, error_every ≥ 1, max_px_move > 0, convergence_px ≥ 0.
+  /// makes a short one), error_threshold finite ≥ 0, error_every ≥ 1, max_point_growth ≥ 0, max_px_move > 0,
+  /// convergence_px ≥ 0.
   void Validate() const;
 };
 
@@ -72,6 +78,7 @@ enum class SnakeTermination {
   kErrorThreshold,   ///< E fell below options.error_threshold
   kConverged,        ///< skimage mode: its convergence test passed
   kCollapsed,        ///< fewer than 3 points left after re-spacing
+  kDiverged,         ///< the point count exceeded max_point_growth × the initial count
 };
 const char* to_string(SnakeTermination t);
 

@@ -1,0 +1,1 @@
+isense_add_bench(optim_benchmark ${CMAKE_CURRENT_LIST_DIR}/optim_benchmark.cpp)
