@@ -47,16 +47,12 @@ bool has_type(const SwitchMap& m, SwitchType t) {
   return false;
 }
 
-/// The stairs model for maps with WZ switches: k-NN on the Daily and Sports Activities
-/// legs (the full data if present, else the embedded subset), as Sec. 5.4.1.
-std::unique_ptr<StairsClassifier> stairs_model(const std::string& mode, const SwitchMap& map, const Recording& rec) {
-  if (mode == "none") return nullptr;
-  const bool wanted = mode == "dsa" || (mode == "auto" && has_type(map, SwitchType::kWZ));
-  if (!wanted) return nullptr;
+/// --stairs dsa: Sec. 5.4.1's k-NN on the Daily and Sports Activities legs (the full data
+/// if present, else the embedded subset).
+std::unique_ptr<StairsClassifier> stairs_model(const std::string& mode, const Recording& rec) {
+  if (mode != "dsa") return nullptr;
   if (!rec.find(BodyUnit::kRightKnee) || !rec.find(BodyUnit::kLeftKnee)) {
-    if (mode == "dsa") throw UsageError("--stairs dsa needs right_knee and left_knee units");
-    std::cerr << "warning: the map has WZ switches but the recording has no knee units: no stairs recognition\n";
-    return nullptr;
+    throw UsageError("--stairs dsa needs right_knee and left_knee units");
   }
   fs::path data = har::full_data_path();
   if (data.empty()) data = har::embedded_data_path();
@@ -87,7 +83,9 @@ void run_localize(const LocalizeArgs& a, const Context& ctx) {
   if (!a.foot.empty()) o.dead_reckoning.distance_foot = a.foot == "left" ? BodyUnit::kLeftFoot : BodyUnit::kRightFoot;
   o.ahrs.method = *ahrs_method_from_string(a.ahrs);
   o.updates = !a.no_updates;
-  const auto stairs = stairs_model(a.stairs, map, rec);
+  o.stairs_from_height =
+      a.stairs == "height" || (a.stairs == "auto" && (has_type(map, SwitchType::kWZ) || has_type(map, SwitchType::kST)));
+  const auto stairs = o.stairs_from_height ? nullptr : stairs_model(a.stairs, rec);
   o.stairs = stairs.get();
   const Localization l = localize(std::move(rec), map, o);
   write_path_csv(a.out, l);
@@ -140,7 +138,8 @@ void run_simulate(const SimulateArgs& a, const Context& ctx) {
   o.rate_hz = a.rate;
   o.seed = ctx.seed;
   if (a.perfect) o.errors.enabled = false;
-  const Simulation sim = simulate_walk(scenario_preset(a.scenario), subject_preset(a.subject), o);
+  Simulation sim = simulate_walk(scenario_preset(a.scenario), subject_preset(a.subject), o);
+  sim.map.start = sim.whole_map.start = sim.scenario.start;
   write_simulation(a.out, sim);
   const nlohmann::json j = {{"scenario", a.scenario}, {"subject", a.subject}, {"seed", ctx.seed}, {"out", a.out},
                             {"duration_s", sim.truth.time[sim.truth.time.size() - 1] - sim.truth.time[0]},
@@ -206,8 +205,10 @@ void register_pdr(CLI::App& root, Context& ctx) {
   loc->add_option("--foot", la->foot, "Foot for the distance: right (default) or left")->check(CLI::IsMember({"left", "right"}));
   loc->add_option("--ahrs", la->ahrs, "Orientation filter for units without quaternions: madgwick, mahony, gyro")
       ->check(CLI::IsMember({"madgwick", "mahony", "gyro"}))->capture_default_str();
-  loc->add_option("--stairs", la->stairs, "Stairs recognition: auto (k-NN on the DSA legs when the map has WZ switches), dsa, none")
-      ->check(CLI::IsMember({"auto", "dsa", "none"}))->capture_default_str();
+  loc->add_option("--stairs", la->stairs,
+                  "Stairs recognition: auto (foot height when the map has WZ or ST switches), height, dsa (Sec. 5.4.1's k-NN on the "
+                  "Daily and Sports Activities legs; needs both knee units), none")
+      ->check(CLI::IsMember({"auto", "height", "dsa", "none"}))->capture_default_str();
   on_run(loc, ctx, [la, &ctx] { run_localize(*la, ctx); });
 
   auto ra = std::make_shared<ReproduceArgs>();

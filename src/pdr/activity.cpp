@@ -17,6 +17,7 @@ void ActivityOptions::Validate() const {
   positive(turn_threshold_rad, "turn_threshold_rad");
   if (!std::isfinite(median_window_s) || median_window_s < 0) throw core::OptionError("median_window_s", "must be >= 0");
   positive(single_foot_standing_s, "single_foot_standing_s");
+  if (!std::isfinite(min_standing_s) || min_standing_s < 0) throw core::OptionError("min_standing_s", "must be >= 0");
   if (!std::isfinite(stairs_persistence_s) || stairs_persistence_s < 0)
     throw core::OptionError("stairs_persistence_s", "must be >= 0");
 }
@@ -81,21 +82,35 @@ ActivityTrack recognize_activities(const DeadReckoning& dr, const ActivityOption
   }
   ActivityTrack track;
   track.activity = majority_filter(dr.time, raw, 0.5 * o.median_window_s);
-  if (stairs) {
-    // Persistence rule (Sec. 5.4.1): a walking or stairs episode shorter than
-    // stairs_persistence_s right after the other one is the classifier flickering; it
-    // keeps the previous label, so neither its start nor its end makes a WZ switch.
+  {
+    // Short pauses are not stops (ActivityOptions::min_standing_s).
     auto& lab = track.activity;
-    for (Eigen::Index a0 = 0, prev_end = -1; a0 < n;) {
+    for (Eigen::Index a0 = 0; a0 < n;) {
+      Eigen::Index b = a0;
+      while (b < n && lab[static_cast<std::size_t>(b)] == lab[static_cast<std::size_t>(a0)]) ++b;
+      if (lab[static_cast<std::size_t>(a0)] == Activity::kStanding && a0 > 0 && b < n &&
+          dr.time[b - 1] - dr.time[a0] < o.min_standing_s) {
+        const Activity next = lab[static_cast<std::size_t>(b)], prev = lab[static_cast<std::size_t>(a0 - 1)];
+        std::fill(lab.begin() + a0, lab.begin() + b, next == Activity::kTurning ? next : prev);
+      }
+      a0 = b;
+    }
+  }
+  if (stairs) {
+    // Persistence rule (Sec. 5.4.1): a stairs or walking episode shorter than
+    // stairs_persistence_s is the classifier flickering. It keeps the label before it
+    // (walking if that was standing or turning, for a stairs blip), so it makes no WZ switch.
+    auto& lab = track.activity;
+    for (Eigen::Index a0 = 0; a0 < n;) {
       Eigen::Index b = a0;
       while (b < n && lab[static_cast<std::size_t>(b)] == lab[static_cast<std::size_t>(a0)]) ++b;
       const Activity cur = lab[static_cast<std::size_t>(a0)];
-      if (prev_end >= 0 && b < n && dr.time[b - 1] - dr.time[a0] < o.stairs_persistence_s) {
-        const Activity prev = lab[static_cast<std::size_t>(prev_end)];
-        if ((cur == Activity::kWalking && prev == Activity::kStairs) || (cur == Activity::kStairs && prev == Activity::kWalking))
-          std::fill(lab.begin() + a0, lab.begin() + b, prev);
+      const bool short_episode = dr.time[b - 1] - dr.time[a0] < o.stairs_persistence_s;
+      if (short_episode && a0 > 0 && (cur == Activity::kStairs || cur == Activity::kWalking)) {
+        const Activity prev = lab[static_cast<std::size_t>(a0 - 1)];
+        if (cur == Activity::kStairs) std::fill(lab.begin() + a0, lab.begin() + b, prev == Activity::kStairs ? prev : Activity::kWalking);
+        else if (prev == Activity::kStairs) std::fill(lab.begin() + a0, lab.begin() + b, prev);
       }
-      prev_end = b - 1;
       a0 = b;
     }
   }
@@ -109,7 +124,14 @@ ActivityTrack recognize_activities(const DeadReckoning& dr, const ActivityOption
     else if (from == Activity::kStairs && to == Activity::kTurning) type = SwitchType::kST;
     else if ((from == Activity::kWalking && to == Activity::kStairs) || (from == Activity::kStairs && to == Activity::kWalking))
       type = SwitchType::kWZ;
-    if (type) track.switches.push_back({static_cast<std::size_t>(k), dr.time[k], *type, from, to});
+    if (!type) continue;
+    Eigen::Index at = k;
+    if (to == Activity::kTurning && o.date_turns_mid_episode) {
+      Eigen::Index e = k;
+      while (e < n && a[static_cast<std::size_t>(e)] == Activity::kTurning) ++e;
+      at = k + (e - k) / 2;
+    }
+    track.switches.push_back({static_cast<std::size_t>(at), dr.time[at], *type, from, to});
   }
   return track;
 }

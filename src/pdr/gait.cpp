@@ -374,15 +374,17 @@ void Plan::add_turn(double radians) {
   ph.p = p_;
   ph.yaw0 = yaw_;
   ph.yaw1 = yaw_ + radians;
-  ph.ta = t_ + period - 2 * (1 - subject_.stance_fraction) * period;
+  const double swing = 2 * (1 - subject_.stance_fraction) * period;
+  const double start = t_ + std::max(0.0, 0.5 * subject_.heel_off_s + 0.02 - (period - swing));
+  ph.ta = start + period - swing;
   for (int k = 1; k <= n; ++k) {
     const int foot = next_foot_;
     const double yaw = yaw_ + radians * std::min(1.0, static_cast<double>(k) / (n - 1));
     const double side = foot == 0 ? half : -half;
     FootPose to{p_ + side * Eigen::Vector3d(-std::sin(yaw), std::cos(yaw), 0), yaw};
-    add_step(foot, t_ + k * period, period, to, StepKind::kTurn, 0.3);
+    add_step(foot, start + k * period, period, to, StepKind::kTurn, 0.3);
   }
-  ph.tb = ph.t1 = t_ + n * period;
+  ph.tb = ph.t1 = start + n * period;
   phases_.push_back(ph);
   yaw_ += radians;
   t_ = ph.t1;
@@ -469,7 +471,9 @@ void Plan::add_run(Run run) {
   ph.t0 = t_;
   ph.run = runs_.size();
   std::vector<double> land(prints.size()), period(prints.size());
-  double t = t_;
+  // Start the rhythm late enough that the first heel-off begins after the stand.
+  const double first = 1 / (prints.front().stairs ? subject_.stairs_cadence_hz : subject_.cadence_hz);
+  double t = t_ + std::max(0.0, subject_.heel_off_s + 0.02 - (2 * beta - 1) * first);
   for (std::size_t k = 0; k < prints.size(); ++k) {
     period[k] = 1 / (prints[k].stairs ? subject_.stairs_cadence_hz : subject_.cadence_hz);
     t += period[k];

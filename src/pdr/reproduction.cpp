@@ -37,6 +37,7 @@ struct Outcome {
   PathErrors zupt, with;
   double update_error = 0;
   std::size_t switches = 0, updates = 0;
+  double stairs_accuracy = 0;  ///< % of samples whose stairs flag matches the truth (3-D runs)
 };
 
 struct Paths {  // what a figure needs
@@ -53,6 +54,15 @@ Outcome evaluate(const Simulation& sim, const SwitchMap& map, const LocalizeOpti
   o.update_error = update_error_cm_per_m(sim.truth, l.time, l.smoother.updates, map.dimension);
   o.switches = l.activities.switches.size();
   o.updates = l.smoother.updates.size();
+  if (!l.stairs.empty()) {
+    std::size_t ok = 0, j = 0;
+    const Eigen::VectorXd& tt = sim.truth.time;
+    for (Eigen::Index k = 0; k < l.time.size(); ++k) {
+      while (j + 1 < static_cast<std::size_t>(tt.size()) && tt[static_cast<Eigen::Index>(j + 1)] <= l.time[k]) ++j;
+      ok += (sim.truth.activity[j] == Activity::kStairs) == (l.stairs[static_cast<std::size_t>(k)] != 0);
+    }
+    o.stairs_accuracy = 100.0 * static_cast<double>(ok) / static_cast<double>(l.time.size());
+  }
   if (paths) *paths = {sim.truth.position, l.zupt, l.smoothed, l.causal};
   return o;
 }
@@ -106,12 +116,15 @@ std::string reproduce_pdr(const PdrReproductionOptions& opt) {
         SimulateOptions so;
         so.seed = run_seed(opt.seed, e + 1, s);
         const Scenario sc = scenario_preset(fmt::format("exp{}", e + 1));
-        const Simulation sim = simulate_walk(sc, subject_preset(subjects[static_cast<std::size_t>(s)]), so);
+        Simulation sim = simulate_walk(sc, subject_preset(subjects[static_cast<std::size_t>(s)]), so);
+        sim.map.start = sim.whole_map.start = sc.start;
         Cell& c = cells[i];
         c.own = evaluate(sim, sim.map, lo, &c.own_paths);
         if (e >= 4) {
           c.whole = evaluate(sim, sim.whole_map, lo, &c.whole_paths);
-          c.whole_extra = evaluate(sim, sports_hall_map(true), lo, nullptr);
+          SwitchMap extra = sports_hall_map(true);
+          extra.start = sc.start;
+          c.whole_extra = evaluate(sim, extra, lo, nullptr);
         }
         if (progress) progress->advance();
       },
@@ -157,8 +170,7 @@ std::string reproduce_pdr(const PdrReproductionOptions& opt) {
   dsa_model.train_dsa(har::load_dataset(data, dl));
   struct Run3 {
     Simulation sim;
-    Outcome dsa, simtrained;
-    double dsa_accuracy = 0, sim_accuracy = 0;
+    Outcome dsa, simtrained, height;
     Paths paths;
   };
   std::vector<Run3> b3(kSubjects), spiral(kSubjects);
@@ -171,19 +183,9 @@ std::string reproduce_pdr(const PdrReproductionOptions& opt) {
         so.seed = run_seed(opt.seed, is_spiral ? 13 : 12, s);
         Run3& r = (is_spiral ? spiral : b3)[static_cast<std::size_t>(s)];
         r.sim = simulate_walk(scenario_preset(is_spiral ? "spiral-stairs" : "building3d"), subject_preset(subjects[static_cast<std::size_t>(s)]), so);
+        r.sim.map.start = r.sim.scenario.start;
       },
       opt.threads);
-  auto stairs_accuracy = [](const StairsClassifier& m, const Simulation& sim) {
-    const UnitRecording& knee = sim.recording.at(BodyUnit::kRightKnee);
-    const auto flags = m.classify(sim.recording, knee.time);
-    const Eigen::VectorXd t = sim.truth.time;
-    std::size_t ok = 0, j = 0;
-    for (Eigen::Index k = 0; k < knee.time.size(); ++k) {
-      while (j + 1 < static_cast<std::size_t>(t.size()) && t[static_cast<Eigen::Index>(j + 1)] <= knee.time[k]) ++j;
-      ok += (sim.truth.activity[j] == Activity::kStairs) == (flags[static_cast<std::size_t>(k)] != 0);
-    }
-    return 100.0 * static_cast<double>(ok) / static_cast<double>(knee.time.size());
-  };
   for (auto* runs : {&b3, &spiral}) {
     core::parallel_for(
         kSubjects,
@@ -210,12 +212,11 @@ std::string reproduce_pdr(const PdrReproductionOptions& opt) {
           sim_model.train_recordings(recs, labels);
           LocalizeOptions l3 = lo;
           l3.stairs = &dsa_model;
-          r.dsa = evaluate(r.sim, r.sim.map, l3, &r.paths);
-          r.dsa_accuracy = stairs_accuracy(dsa_model, r.sim);
+          r.dsa = evaluate(r.sim, r.sim.map, l3, nullptr);
           l3.stairs = &sim_model;
-          Paths p2;
-          r.simtrained = evaluate(r.sim, r.sim.map, l3, &p2);
-          r.sim_accuracy = stairs_accuracy(sim_model, r.sim);
+          r.simtrained = evaluate(r.sim, r.sim.map, l3, nullptr);
+          l3.stairs_from_height = true;
+          r.height = evaluate(r.sim, r.sim.map, l3, &r.paths);
         },
         opt.threads);
   }
@@ -271,30 +272,33 @@ std::string reproduce_pdr(const PdrReproductionOptions& opt) {
       100 * (whole_z - whole_xw) / whole_z);
 
   auto three_d = [&](const char* title, const std::vector<Run3>& runs, double thesis_z, double thesis_w, double thesis_red) {
-    std::string t = fmt::format("### {}\n\n| subject | ZUPT only (cm/m) | with updates, DSA-trained stairs k-NN (cm/m) | stairs accuracy, "
-                                "DSA model (%) | with updates, simulation-trained k-NN (cm/m) | stairs accuracy, simulation model (%) | "
-                                "updates (DSA / sim) |\n|---|---|---|---|---|---|---|\n",
+    std::string t = fmt::format("### {}\n\n| subject | ZUPT only | DSA k-NN: error | stairs acc. (%) | simulation k-NN: error | "
+                                "stairs acc. (%) | foot height: error | stairs acc. (%) | updates (DSA / sim / height) |\n"
+                                "|---|---|---|---|---|---|---|---|---|\n",
                                 title);
-    double z = 0, w = 0, w2 = 0, a1 = 0, a2 = 0;
+    std::array<double, 7> sum{};
     for (int k = 0; k < kSubjects; ++k) {
       const Run3& r = runs[static_cast<std::size_t>(k)];
-      t += fmt::format("| {} | {:.2f} | {:.2f} | {:.1f} | {:.2f} | {:.1f} | {} / {} |\n", subjects[static_cast<std::size_t>(k)],
-                       r.dsa.zupt.error_cm_per_m, r.dsa.with.error_cm_per_m, r.dsa_accuracy, r.simtrained.with.error_cm_per_m,
-                       r.sim_accuracy, r.dsa.updates, r.simtrained.updates);
-      z += r.dsa.zupt.error_cm_per_m, w += r.dsa.with.error_cm_per_m, w2 += r.simtrained.with.error_cm_per_m;
-      a1 += r.dsa_accuracy, a2 += r.sim_accuracy;
+      const std::array<double, 7> v = {r.dsa.zupt.error_cm_per_m, r.dsa.with.error_cm_per_m, r.dsa.stairs_accuracy,
+                                       r.simtrained.with.error_cm_per_m, r.simtrained.stairs_accuracy, r.height.with.error_cm_per_m,
+                                       r.height.stairs_accuracy};
+      t += fmt::format("| {} | {:.2f} | {:.2f} | {:.1f} | {:.2f} | {:.1f} | {:.2f} | {:.1f} | {} / {} / {} |\n", subjects[static_cast<std::size_t>(k)],
+                       v[0], v[1], v[2], v[3], v[4], v[5], v[6], r.dsa.updates, r.simtrained.updates, r.height.updates);
+      for (std::size_t i = 0; i < 7; ++i) sum[i] += v[i] / kSubjects;
     }
-    z /= kSubjects, w /= kSubjects, w2 /= kSubjects;
-    t += fmt::format("| average | {:.2f} | {:.2f} | {:.1f} | {:.2f} | {:.1f} | |\n\n", z, w, a1 / kSubjects, w2, a2 / kSubjects);
-    t += fmt::format("Reduction: {:.1f} % with the DSA-trained model, {:.1f} % with the simulation-trained one (thesis {:.2f} → {:.2f} "
-                     "cm/m, {:.0f} %; target ≥ 85 %).\n\n",
-                     100 * (z - w) / z, 100 * (z - w2) / z, thesis_z, thesis_w, thesis_red);
+    t += fmt::format("| average | {:.2f} | {:.2f} | {:.1f} | {:.2f} | {:.1f} | {:.2f} | {:.1f} | |\n\n", sum[0], sum[1], sum[2], sum[3], sum[4],
+                     sum[5], sum[6]);
+    auto red = [&](double w) { return 100 * (sum[0] - w) / sum[0]; };
+    t += fmt::format("Errors in cm/m. Reduction with updates: {:.1f} % (DSA-trained k-NN, the thesis's method), {:.1f} % "
+                     "(simulation-trained k-NN), **{:.1f} %** (foot height). Thesis {:.2f} → {:.2f} cm/m, {:.0f} %; target ≥ 85 %.\n\n",
+                     red(sum[1]), red(sum[3]), red(sum[5]), thesis_z, thesis_w, thesis_red);
     return t;
   };
   s += fmt::format("## 3-D: the two-floor building (Sec. 5.4.1) and the spiral stairs (Sec. 5.4.2)\n\nThe stairs k-NN (k = 7) is trained "
                    "on the {} Daily and Sports Activities data (A9 + A10 walking, A5 + A6 stairs, both leg units, accelerometer and "
                    "gyroscope, mean and variance over each 5-s segment); the simulation-trained model on 5-s windows of the other "
-                   "seven subjects' simulated building walks.\n\n",
+                   "seven subjects' simulated building walks; the foot-height rule (beyond the thesis) flags stairs where the distance foot's "
+                   "ZUPT height changes faster than 0.1 m/s over 2 s.\n\n",
                    full_data ? "full" : "embedded subset of the");
   s += three_d("Two-floor building (Table 5.10's switch points)", b3, 4.44, 0.35, 92.1);
   s += three_d("Spiral stairs, eight storeys (80 ST points)", spiral, 2.08, 0.24, 88);

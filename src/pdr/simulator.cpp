@@ -231,6 +231,7 @@ void SensorErrorOptions::Validate() const {
   require(finite_nonneg(foot_misalignment), "errors.foot_misalignment", "must be >= 0");
   require(finite_nonneg(orientation_filter), "errors.orientation_filter", "must be >= 0");
   require(finite_nonneg(filter_lag_s) && filter_lag_s < 1, "errors.filter_lag_s", "must be in [0, 1) s");
+  require(finite_nonneg(heading_scale_error) && heading_scale_error < 0.5, "errors.heading_scale_error", "must be in [0, 0.5)");
   require(finite_nonneg(magnetic_disturbance), "errors.magnetic_disturbance", "must be >= 0");
   require(finite_nonneg(magnetic_heading_gain) && magnetic_heading_gain <= 1, "errors.magnetic_heading_gain", "must be in [0, 1]");
   require(finite_nonneg(threshold_style), "errors.threshold_style", "must be >= 0");
@@ -364,8 +365,15 @@ Simulation simulate_walk(const Scenario& scenario, const Subject& subject, const
       const gait::Spline ey = gauss_markov_spline(rng, 2, sim.duration_s, k * 0.5 * kDeg, 30);
       const gait::Spline ez = gauss_markov_spline(rng, 2, sim.duration_s, k * 1.0 * kDeg, 60);
       const double base_heading = heading_of(earth);
+      const double heading_scale = k * err.heading_scale_error * rng.normal();
+      double yaw = 0, yaw_prev = 0;
       for (Eigen::Index i = 1; i < ni; ++i) {
-        Eigen::Vector3d e(ex(time[i]).v, ey(time[i]).v, ez(time[i]).v);
+        const Eigen::Quaterniond& q0 = rec.orientation[static_cast<std::size_t>(i)];
+        const Eigen::Matrix3d rq = q0.toRotationMatrix();
+        const double y = std::atan2(rq(1, 0), rq(0, 0));
+        yaw += wrap(y - yaw_prev);
+        yaw_prev = y;
+        Eigen::Vector3d e(ex(time[i]).v, ey(time[i]).v, ez(time[i]).v + heading_scale * yaw);
         e -= k * err.filter_lag_s * omega_g.row(i).transpose();
         if (mag_scale > 0) {
           const Eigen::Vector3d m = field_at(pos.row(i).transpose(), earth, scenario, mag_scale);

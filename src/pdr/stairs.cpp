@@ -161,4 +161,19 @@ std::vector<std::uint8_t> StairsClassifier::classify(const Recording& recording,
   return out;
 }
 
+std::vector<std::uint8_t> stairs_from_height(const Eigen::VectorXd& time, const Eigen::VectorXd& dz, double window_s,
+                                             double min_rate_m_per_s) {
+  if (time.size() != dz.size()) throw std::invalid_argument("stairs_from_height: time and dz differ in length");
+  if (!(window_s > 0) || !(min_rate_m_per_s > 0)) throw core::OptionError("stairs_from_height", "window and rate must be > 0");
+  const Eigen::Index n = time.size();
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(n), 0);
+  const double* t = time.data();
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const Eigen::Index a = std::lower_bound(t, t + n, t[k] - 0.5 * window_s) - t;
+    const Eigen::Index b = std::min<Eigen::Index>(n - 1, std::lower_bound(t, t + n, t[k] + 0.5 * window_s) - t);
+    out[static_cast<std::size_t>(k)] = std::abs(dz[b] - dz[a]) > min_rate_m_per_s * window_s;
+  }
+  return out;
+}
+
 }  // namespace isense::pdr

@@ -35,6 +35,7 @@ double default_switch_variance(SwitchType t) { return t == SwitchType::kWS ? 0.0
 
 void SwitchMap::Validate() const {
   if (dimension != 2 && dimension != 3) throw std::invalid_argument("switch map: dimension must be 2 or 3");
+  if (!start.allFinite() || !std::isfinite(start_heading)) throw std::invalid_argument("switch map: non-finite start");
   for (std::size_t i = 0; i < locations.size(); ++i) {
     const SwitchLocation& l = locations[i];
     const std::string at = "switch map: location " + std::to_string(i);
@@ -74,6 +75,20 @@ SwitchMap parse_switch_map(std::string_view json_text, const std::string& name) 
   if (m.dimension != 2 && m.dimension != 3) throw bad("dimension", "must be 2 or 3");
   if (!j.contains("switches") || !j["switches"].is_array()) throw bad("switches", "missing or not an array");
   const int d = m.dimension;
+  if (j.contains("start")) {
+    const nlohmann::json& st = j["start"];
+    if (!st.is_array() || st.size() != static_cast<std::size_t>(d)) throw bad("start", "must be an array of " + std::to_string(d) + " numbers");
+    for (int k = 0; k < d; ++k) {
+      if (!st[static_cast<std::size_t>(k)].is_number()) throw bad("start", "must hold numbers");
+      m.start[k] = st[static_cast<std::size_t>(k)].get<double>();
+    }
+    if (!m.start.allFinite()) throw bad("start", "must be finite");
+  }
+  if (j.contains("start_heading")) {
+    if (!j["start_heading"].is_number() || !std::isfinite(j["start_heading"].get<double>()))
+      throw bad("start_heading", "must be a finite number (rad)");
+    m.start_heading = j["start_heading"].get<double>();
+  }
   for (std::size_t i = 0; i < j["switches"].size(); ++i) {
     const nlohmann::json& s = j["switches"][i];
     const std::string f = "switches[" + std::to_string(i) + "]";
@@ -131,8 +146,11 @@ SwitchMap read_switch_map(const std::filesystem::path& path) {
 
 void write_switch_map(const std::filesystem::path& path, const SwitchMap& map) {
   map.Validate();
-  nlohmann::json j = {{"dimension", map.dimension}, {"switches", nlohmann::json::array()}};
   const int d = map.dimension;
+  nlohmann::json j = {{"dimension", map.dimension},
+                      {"start", std::vector<double>(map.start.data(), map.start.data() + d)},
+                      {"start_heading", map.start_heading},
+                      {"switches", nlohmann::json::array()}};
   for (const SwitchLocation& l : map.locations) {
     nlohmann::json s = {{"type", to_string(l.type)}};
     s["mean"] = std::vector<double>(l.mean.data(), l.mean.data() + d);

@@ -107,9 +107,14 @@ TEST(Activity, WalkTurnStandGiveWtThenWs) {
   const ActivityTrack t = recognize_activities(straight(psi, moving));
   ASSERT_EQ(t.switches.size(), 2u);
   EXPECT_EQ(t.switches[0].type, SwitchType::kWT);
-  EXPECT_NEAR(t.switches[0].time, 10.0, 0.1);  // centred 1-s difference: 40° reached 0.44 s into the turn, dated 0.5 s earlier
+  // The turning episode runs from 9.95 s (the centred 1-s difference passes 40° 0.44 s
+  // into the turn and dates it 0.5 s earlier) to about 11.05 s; the switch is dated mid-turn.
+  EXPECT_NEAR(t.switches[0].time, 10.5, 0.1);
   EXPECT_EQ(t.switches[1].type, SwitchType::kWS);
   EXPECT_NEAR(t.switches[1].time, 16.0, 0.05);
+  ActivityOptions at_start;
+  at_start.date_turns_mid_episode = false;
+  EXPECT_NEAR(recognize_activities(straight(psi, moving), at_start).switches[0].time, 10.0, 0.1);
 }
 
 TEST(Activity, StairsFlickerShorterThanThreeSecondsIsNoSwitch) {

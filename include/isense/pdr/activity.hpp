@@ -21,11 +21,20 @@ struct ActivityOptions {
   /// One foot only: standing when its stance lasts at least this long (both-feet AND otherwise).
   double single_foot_standing_s = 1.0;
   double stairs_persistence_s = 3.0;  ///< a WZ switch needs the new activity to last 3 s (Sec. 5.4.1)
+  /// A standing episode shorter than this is no stop (no WS switch) but a pause of the
+  /// walk, e.g. the moment before turning back; it takes the label of what follows it if
+  /// that is turning, else of what precedes it. The thesis's subjects stopped for seconds.
+  double min_standing_s = 1.0;
+  /// Date a WT or ST switch at the middle of its turning episode rather than its first
+  /// sample: a walker rounding a corner is nearest to the corner there, and a turn in
+  /// place is at the same spot either way. The online output then sees the update when
+  /// the turn is half done (the thesis dates it at the detection).
+  bool date_turns_mid_episode = true;
   void Validate() const;
 };
 
 struct SwitchEvent {
-  std::size_t index = 0;  ///< first sample of the new activity
+  std::size_t index = 0;  ///< first sample of the new activity (turns: see date_turns_mid_episode)
   double time = 0;
   SwitchType type = SwitchType::kWS;
   Activity from = Activity::kWalking, to = Activity::kStanding;

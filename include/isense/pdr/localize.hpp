@@ -18,11 +18,14 @@ namespace isense::pdr {
 struct LocalizeOptions {
   DeadReckoningOptions dead_reckoning;
   ActivityOptions activity;
-  SmootherOptions smoother;
+  SmootherOptions smoother;  ///< its initial_position is replaced by the map's start
   AhrsOptions ahrs;          ///< for units without device orientation
   bool updates = true;       ///< false: ZUPT only (smoothed = causal = dead reckoning)
   /// Stairs recognition (needs both knee units); null: no stairs activity.
   const StairsClassifier* stairs = nullptr;
+  /// Stairs from the distance foot's ZUPT height instead (stairs_from_height; beyond the
+  /// thesis, which used the k-NN). Takes precedence over `stairs`.
+  bool stairs_from_height = false;
   /// Sec. 5.4.1: while the activity is not stairs, the prediction keeps z constant.
   bool no_z_while_walking = true;
 };

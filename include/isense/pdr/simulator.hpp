@@ -56,13 +56,14 @@ struct SensorErrorOptions {
   double sensor_bias = 1;   ///< × turn-on biases drawn at the size of Tables 3.2–3.3's static values
   bool quantization = true;  ///< 16-bit A/D through Table 3.1's calibration (±5 g / ±18 g saturation)
   double chest_dislocation = 1;  ///< × chest heading offset (Sec. 5.3.1: "most dominant cause of error")
-  double chest_settle_deg = 1.5;     ///< σ of the offset the unit settles into as walking starts (Table 5.4's level)
-  double chest_drift_deg_per_sqrt_min = 1.0;  ///< random-walk drift of that offset
+  double chest_settle_deg = 3.0;     ///< σ of the offset the unit settles into as walking starts (Table 5.4's level)
+  double chest_drift_deg_per_sqrt_min = 2.0;  ///< random-walk drift of that offset
   double chest_steps_per_min = 0.3;  ///< sudden slips of the chest unit
-  double chest_step_deg = 1.5;       ///< σ of a slip
+  double chest_step_deg = 2.0;       ///< σ of a slip
   double foot_misalignment = 1;  ///< × toe-out + mounting yaw of the foot units (2° σ)
   double orientation_filter = 1;  ///< × MTx Kalman output error (Xsens: 0.5° tilt, 1° heading static)
   double filter_lag_s = 0.005;    ///< dynamic error = lag × ω (Xsens: 2° RMS dynamic)
+  double heading_scale_error = 0.01;  ///< σ of the relative error of the reported heading change (gyro scale residual)
   double magnetic_disturbance = 1;  ///< × the scenario's disturbance fields
   double magnetic_heading_gain = 0.5;  ///< fraction of the magnetic heading error the filter passes on
   double threshold_style = 1;     ///< × Subject::stance_wobble_probability

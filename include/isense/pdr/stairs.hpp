@@ -58,4 +58,11 @@ class StairsClassifier {
   bool trained_ = false;
 };
 
+/// Stairs from the foot's own ZUPT height (beyond the thesis): 1 where d_z changes by more
+/// than min_rate · window over the window centred on the sample. A stair rise of 0.17 m
+/// per step at 1.6 steps/s climbs 0.27 m/s; ZUPT keeps level walking's height drift to
+/// millimetres per step, so 0.1 m/s separates them with a wide margin.
+std::vector<std::uint8_t> stairs_from_height(const Eigen::VectorXd& time, const Eigen::VectorXd& dz, double window_s = 2.0,
+                                             double min_rate_m_per_s = 0.1);
+
 }  // namespace isense::pdr

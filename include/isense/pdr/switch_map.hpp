@@ -1,10 +1,13 @@
 #pragma once
 /// Maps of activity-switch locations (Sec. 5.3.3): each a Gaussian position per switch
 /// type. JSON file format (docs/pdr.md):
-///   {"dimension": 2, "switches": [
+///   {"dimension": 2, "start": [0, 0], "start_heading": 0, "switches": [
 ///      {"type": "WS", "mean": [16.5, 0], "covariance": [[0.01, 0], [0, 0.01]], "label": "x1"},
 ///      {"type": "WT", "mean": [66, 0], "variance": 0.04}, ...]}
 /// "variance" is shorthand for variance·I; without either, Table 5.3's default for the type.
+/// "start" (optional) is where the walk begins, μ_ξ(0) (default the origin); "start_heading"
+/// (rad, default 0) the direction, in the map's frame, of the recording's navigation x axis
+/// (after the alignment reset: the initial walking direction).
 #include <Eigen/Core>
 #include <filesystem>
 #include <optional>
@@ -31,6 +34,8 @@ struct SwitchLocation {
 struct SwitchMap {
   int dimension = 2;  ///< 2 or 3
   std::vector<SwitchLocation> locations;
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();  ///< μ_ξ(0)
+  double start_heading = 0;                         ///< rad: map direction of the navigation x axis
   /// Throws std::invalid_argument: dimension not 2/3, non-finite values, a covariance
   /// (its dimension × dimension block) not symmetric positive definite.
   void Validate() const;
