@@ -23,6 +23,10 @@
 #include "isense/imu/simulator.hpp"
 #include "isense/imu/units.hpp"
 #include "isense/mapfit/snake.hpp"
+#include "isense/pdr/localize.hpp"
+#include "isense/pdr/path_error.hpp"
+#include "isense/pdr/path_figure.hpp"
+#include "isense/pdr/simulator.hpp"
 #include "isense/report/confusion_matrix.hpp"
 #include "isense/report/raster_image.hpp"
 #include "isense/sonar/reproduction.hpp"
@@ -171,6 +175,31 @@ nlohmann::json demo_imu(const fs::path& out, const Context& ctx, std::string& su
   return j;
 }
 
+// Experiment 3 of Sec. 5.2 (132 m on the outdoor line) walked by simulated subject S3,
+// localized with and without activity-switch updates.
+nlohmann::json demo_pdr(const fs::path& out, const Context& ctx, std::string& summary) {
+  pdr::SimulateOptions so;
+  so.seed = ctx.seed;
+  pdr::Simulation sim = pdr::simulate_walk(pdr::scenario_preset("exp3"), pdr::subject_preset("S3"), so);
+  sim.map.start = sim.scenario.start;
+  const auto t0 = std::chrono::steady_clock::now();
+  const pdr::Localization l = pdr::localize(sim.recording, sim.map);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const pdr::PathErrors zupt = pdr::path_errors(sim.truth, l.time, l.zupt), with = pdr::path_errors(sim.truth, l.time, l.smoothed);
+  pdr::write_path_figure(out / "pdr-exp3.png",
+                         pdr::PathFigure{fmt::format("Experiment 3, S3: {:.2f} cm/m ZUPT only, {:.2f} cm/m with updates", zupt.error_cm_per_m,
+                                                     with.error_cm_per_m),
+                                         sim.truth.position, l.zupt, l.smoothed, 0, 1});
+  summary += fmt::format("- pdr: simulated experiment 3 (outdoor line, {:.0f} m, subject S3, five units at 100 Hz); {} activity "
+                         "switches, {} position updates; path error {:.2f} cm/m with ZUPT only, {:.2f} cm/m with updates "
+                         "(localized in {:.0f} ms) → pdr-exp3.png\n",
+                         zupt.path_length_m, l.activities.switches.size(), l.smoother.updates.size(), zupt.error_cm_per_m,
+                         with.error_cm_per_m, ms);
+  return {{"path_length_m", zupt.path_length_m}, {"error_cm_per_m_without_updates", zupt.error_cm_per_m},
+          {"error_cm_per_m_with_updates", with.error_cm_per_m}, {"switches", l.activities.switches.size()},
+          {"updates", l.smoother.updates.size()}, {"figure", "pdr-exp3.png"}};
+}
+
 void run_demo(const fs::path& out, const Context& ctx) {
   fs::create_directories(out);
   std::string summary = "# isense demo\n\nEvery capability on its embedded default:\n\n";
@@ -179,6 +208,7 @@ void run_demo(const fs::path& out, const Context& ctx) {
   j["sonar"] = demo_sonar(out, ctx, summary);
   j["imu"] = demo_imu(out, ctx, summary);
   j["har"] = demo_har(out, ctx, summary);
+  j["pdr"] = demo_pdr(out, ctx, summary);
   j["seed"] = ctx.seed;
   core::write_file_atomic(out / "summary.md", summary);
   core::write_file_atomic(out / "summary.json", j.dump(2) + "\n");
