@@ -87,7 +87,7 @@ void run_localize(const LocalizeArgs& a, const Context& ctx) {
       a.stairs == "height" || (a.stairs == "auto" && (has_type(map, SwitchType::kWZ) || has_type(map, SwitchType::kST)));
   const auto stairs = o.stairs_from_height ? nullptr : stairs_model(a.stairs, rec);
   o.stairs = stairs.get();
-  const Localization l = localize(std::move(rec), map, o);
+  const Localization l = localize(rec, map, o);
   write_path_csv(a.out, l);
 
   nlohmann::json j = {{"dimension", l.dimension}, {"samples", l.time.size()}, {"switches", l.activities.switches.size()},

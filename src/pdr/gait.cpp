@@ -384,7 +384,8 @@ void Plan::add_turn(double radians) {
     FootPose to{p_ + side * Eigen::Vector3d(-std::sin(yaw), std::cos(yaw), 0), yaw};
     add_step(foot, start + k * period, period, to, StepKind::kTurn, 0.3);
   }
-  ph.tb = ph.t1 = start + n * period;
+  ph.tb = start + n * period;
+  ph.t1 = ph.tb + subject_.foot_flat_s + 0.01;
   phases_.push_back(ph);
   yaw_ += radians;
   t_ = ph.t1;
@@ -498,7 +499,7 @@ void Plan::add_run(Run run) {
   ph.knots.push_back({land[m - 1] + (beta + 0.5) * period[m - 1], run.length, 0});
   for (std::size_t k = 1; k + 1 < ph.knots.size(); ++k)
     ph.knots[k].v = (ph.knots[k + 1].s - ph.knots[k - 1].s) / (ph.knots[k + 1].t - ph.knots[k - 1].t);
-  ph.t1 = std::max(ph.knots.back().t, t + period.back());
+  ph.t1 = std::max(ph.knots.back().t, t + period.back() + subject_.foot_flat_s + 0.01);  // feet settled
   phases_.push_back(std::move(ph));
   p_ = value(run.position(Jet(run.length)));
   p_.z() = run.pieces.back().b.z();

@@ -1,18 +1,24 @@
 #include "isense/pdr/localize.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace isense::pdr {
 
-Localization localize(Recording recording, const SwitchMap& map, const LocalizeOptions& o) {
-  recording.Validate();
+Localization localize(const Recording& input, const SwitchMap& map, const LocalizeOptions& o) {
+  input.Validate();
   map.Validate();
   Localization out;
   out.dimension = map.dimension;
-  for (const UnitRecording& u : recording.units)
+  for (const UnitRecording& u : input.units)
     if (!u.has_orientation()) out.orientation_estimated.push_back(u.unit);
-  fill_missing_orientation(recording, o.ahrs);
+  std::optional<Recording> filled;  // a copy only when the AHRS filter has work to do
+  if (!out.orientation_estimated.empty()) {
+    filled = input;
+    fill_missing_orientation(*filled, o.ahrs);
+  }
+  const Recording& recording = filled ? *filled : input;
   out.dead_reckoning = dead_reckon(recording, o.dead_reckoning);
   const DeadReckoning& dr = out.dead_reckoning;
   out.time = dr.time;

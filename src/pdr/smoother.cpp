@@ -7,6 +7,7 @@
 #include <string>
 
 #include "isense/core/error.hpp"
+#include "isense/core/huge_page_allocator.hpp"
 
 namespace isense::pdr {
 
@@ -58,8 +59,16 @@ SmootherResult smooth_path(const Eigen::MatrixX3d& u, const Eigen::VectorXd& psi
   SmootherResult r;
   r.causal.resize(n, 3);
   r.smoothed.resize(n, 3);
-  r.covariance.assign(static_cast<std::size_t>(n), Eigen::Matrix3d::Zero());
-  std::vector<Eigen::Matrix3d> sf(static_cast<std::size_t>(n));  // Σ_f(k|k₁)
+  // Two 72-byte matrices per sample (an hour at 100 Hz: 52 MB): advised onto huge pages,
+  // as 4 KiB first-touch faults would cost more than the filter.
+  auto fresh = [n](std::vector<Eigen::Matrix3d>& v) {
+    v.reserve(static_cast<std::size_t>(n));
+    core::advise_huge_pages(v.data(), static_cast<std::size_t>(n) * sizeof(Eigen::Matrix3d));
+    v.assign(static_cast<std::size_t>(n), Eigen::Matrix3d::Zero());
+  };
+  fresh(r.covariance);
+  std::vector<Eigen::Matrix3d> sf;  // Σ_f(k|k₁)
+  fresh(sf);
   Eigen::Matrix3d p0 = Eigen::Matrix3d::Identity() * o.initial_variance;
   if (dim == 2) p0(2, 2) = 1.0;
   r.causal.row(0) = o.initial_position.transpose();
@@ -84,7 +93,10 @@ SmootherResult smooth_path(const Eigen::MatrixX3d& u, const Eigen::VectorXd& psi
     const SwitchEvent& ev = switches[next++];
     const Eigen::Vector3d xf = r.causal.row(k).transpose();
     const auto loc = map.nearest(ev.type, xf);  // Eqs. (5.11)–(5.12)
-    if (!loc || (map.locations[*loc].mean - xf).head(dim).norm() > o.max_update_distance) {
+    double gap = 0;
+    if (loc)
+      for (int c = 0; c < dim; ++c) gap += (map.locations[*loc].mean[c] - xf[c]) * (map.locations[*loc].mean[c] - xf[c]);
+    if (!loc || std::sqrt(gap) > o.max_update_distance) {
       ++r.skipped;
       continue;
     }

@@ -50,7 +50,8 @@ std::optional<std::size_t> SwitchMap::nearest(SwitchType type, const Eigen::Vect
   double best_d = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < locations.size(); ++i) {
     if (locations[i].type != type) continue;
-    const double d = (locations[i].mean - p).head(dimension).squaredNorm();
+    double d = 0;
+    for (int k = 0; k < dimension; ++k) d += (locations[i].mean[k] - p[k]) * (locations[i].mean[k] - p[k]);
     if (d < best_d) best_d = d, best = i;
   }
   return best;

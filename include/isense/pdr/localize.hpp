@@ -45,6 +45,7 @@ struct Localization {
 
 /// Throws std::invalid_argument for a recording without a usable foot unit or an
 /// invalid map, core::OptionError for bad options.
-Localization localize(Recording recording, const SwitchMap& map, const LocalizeOptions& options = {});
+/// The recording is copied only when some unit needs its orientation estimated.
+Localization localize(const Recording& recording, const SwitchMap& map, const LocalizeOptions& options = {});
 
 }  // namespace isense::pdr
