@@ -180,8 +180,7 @@ nlohmann::json demo_imu(const fs::path& out, const Context& ctx, std::string& su
 nlohmann::json demo_pdr(const fs::path& out, const Context& ctx, std::string& summary) {
   pdr::SimulateOptions so;
   so.seed = ctx.seed;
-  pdr::Simulation sim = pdr::simulate_walk(pdr::scenario_preset("exp3"), pdr::subject_preset("S3"), so);
-  sim.map.start = sim.scenario.start;
+  const pdr::Simulation sim = pdr::simulate_walk(pdr::scenario_preset("exp3"), pdr::subject_preset("S3"), so);
   const auto t0 = std::chrono::steady_clock::now();
   const pdr::Localization l = pdr::localize(sim.recording, sim.map);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -138,8 +138,7 @@ void run_simulate(const SimulateArgs& a, const Context& ctx) {
   o.rate_hz = a.rate;
   o.seed = ctx.seed;
   if (a.perfect) o.errors.enabled = false;
-  Simulation sim = simulate_walk(scenario_preset(a.scenario), subject_preset(a.subject), o);
-  sim.map.start = sim.whole_map.start = sim.scenario.start;
+  const Simulation sim = simulate_walk(scenario_preset(a.scenario), subject_preset(a.subject), o);
   write_simulation(a.out, sim);
   const nlohmann::json j = {{"scenario", a.scenario}, {"subject", a.subject}, {"seed", ctx.seed}, {"out", a.out},
                             {"duration_s", sim.truth.time[sim.truth.time.size() - 1] - sim.truth.time[0]},

@@ -227,7 +227,8 @@ double Plan::uniform() { return static_cast<double>(splitmix(rng_state_) >> 11) 
 
 Plan::Plan(const Scenario& scenario, const Subject& subject, const SimulateOptions& options,
            const Perturbations& perturbations)
-    : subject_(subject), options_(options), perturbations_(perturbations), rng_state_(perturbations.seed) {
+    : subject_(subject), options_(options), perturbations_(perturbations), rng_state_(perturbations.seed),
+      stair_rise_(scenario.stair_rise_m) {
   p_ = scenario.start;
   const double half = subject_.step_width_m / 2;
   feet_[0] = {p_ + Eigen::Vector3d(0, half, 0), 0};
@@ -560,28 +561,44 @@ Jet Plan::gait_sum(double t, bool signed_sway) const {
 
 namespace {
 // A swing step's position at normalised time u (0 lift-off, 1 touch-down).
-// Forward progress of a swing: velocity ∝ (1 − (2u − 1)⁴)², flatter than minimum jerk
-// (peak 1.41× the mean speed instead of 1.88×, nearer measured foot speeds), still C².
+// Forward progress of a swing: velocity ∝ (1 − (2u − 1)⁴)³, flatter than minimum jerk
+// (peak 1.52× the mean speed instead of 1.88×, nearer measured foot speeds) and C³, so
+// 100-Hz samples integrate accurately.
 Jet swing_progress(Jet u) {
   if (u.v <= 0) return Jet(0);
   if (u.v >= 1) return Jet(1);
   const Jet w = 2 * u - 1, w4 = (w * w) * (w * w);
-  constexpr double kG1 = 1 - 2.0 / 5 + 1.0 / 9;
-  return (w * (1 - 0.4 * w4 + w4 * w4 * (1.0 / 9)) + kG1) * (1 / (2 * kG1));
+  constexpr double kG1 = 1 - 3.0 / 5 + 1.0 / 3 - 1.0 / 13;
+  return (w * (1 + w4 * (-0.6 + w4 * (1.0 / 3 - w4 * (1.0 / 13)))) + kG1) * (1 / (2 * kG1));
+}
+
+// C³ rise 0 → 1: 35u⁴ − 84u⁵ + 70u⁶ − 20u⁷.
+Jet rise(Jet u) {
+  if (u.v <= 0) return Jet(0);
+  if (u.v >= 1) return Jet(1);
+  return u * u * u * u * (35 + u * (-84 + u * (70 - 20 * u)));
+}
+
+// C³ bump 256u⁴(1−u)⁴, peak 1 at u = ½.
+Jet lift_bump(Jet u) {
+  if (u.v <= 0 || u.v >= 1) return Jet(0);
+  const Jet w = u * (1 - u), w2 = w * w;
+  return 256 * w2 * w2;
 }
 
 JVec swing_position(const Step& s, Jet u) {
-  Jet axy = swing_progress(u), az = minjerk(u);
+  Jet axy = swing_progress(u), az = rise(u);
   if (s.kind == StepKind::kUp) {  // rise first, then forward over the nosing
     axy = swing_progress((u - 0.3) * (1 / 0.7));
-    az = minjerk(u * (1 / 0.7));
+    az = rise(u * (1 / 0.7));
   } else if (s.kind == StepKind::kDown) {  // forward first, then down
     axy = swing_progress(u * (1 / 0.7));
-    az = minjerk((u - 0.3) * (1 / 0.7));
+    az = rise((u - 0.3) * (1 / 0.7));
   }
   const Eigen::Vector3d d = s.to.p - s.from.p;
-  return {s.from.p.x() + d.x() * axy, s.from.p.y() + d.y() * axy, s.from.p.z() + d.z() * az + s.lift_m * bump(u)};
+  return {s.from.p.x() + d.x() * axy, s.from.p.y() + d.y() * axy, s.from.p.z() + d.z() * az + s.lift_m * lift_bump(u)};
 }
+
 // Envelope (1 − (2u − 1)⁴)³ of the foot's pitch over its rotation window (C², 0 outside).
 Jet pitch_envelope(Jet u) {
   if (u.v <= 0 || u.v >= 1) return Jet(0);
@@ -601,6 +618,31 @@ JVec Plan::ankle(int side, double t) const {
   const double a = s.t_lift - s.pre_s, b = s.t_land + s.post_s;
   if (t >= b) return constant(s.to.p + up);
   return swing_position(s, (time_jet(t) - a) * (1 / (b - a))) + constant(up);
+}
+
+Jet Plan::crouch(double t) const {
+  // On flights the pelvis rides lower over the treads (flexed knees), easing in over
+  // ±0.3 m at the ends: deeper knee flexion than on level ground.
+  constexpr double kDepth = 0.10, kEase = 0.6;
+  const Phase& ph = phase_at(t);
+  if (ph.kind != Phase::kRun) return Jet(0);
+  const Run& run = runs_[ph.run];
+  const Jet s = hermite(ph.knots, t);
+  Jet w;
+  for (const Piece& p : run.pieces)
+    if (p.stairs) w = w + minjerk((s - p.s0 + kEase / 2) * (1 / kEase)) * minjerk((p.s0 + p.length + kEase / 2 - s) * (1 / kEase));
+  return -kDepth * w;
+}
+
+Jet Plan::body_rise(double t, double level_m) const {
+  // Highest in single support; on stairs the body climbs in steps, half a riser above the
+  // mean slope mid-step (what makes the knees' stair signature).
+  const auto it = std::upper_bound(swings_.begin(), swings_.end(), t, [](double v, const Step* s) { return v < s->t_lift; });
+  if (it == swings_.begin()) return Jet(0);
+  const Step& s = **(it - 1);
+  if (t >= s.t_land) return Jet(0);
+  const double a = s.kind == StepKind::kTurn ? 0.5 * level_m : s.kind == StepKind::kWalk ? level_m : 0.5 * stair_rise_;
+  return a * bump((time_jet(t) - s.t_lift) * (1 / (s.t_land - s.t_lift)));
 }
 
 UnitPose Plan::foot(int side, double t) const {
@@ -641,16 +683,18 @@ UnitPose Plan::foot(int side, double t) const {
 }
 
 UnitPose Plan::chest(double t) const {
-  const BodyState b = body(t);
-  const Jet rise = gait_sum(t, false), sway = gait_sum(t, true);
+  const BodyState body = this->body(t);
+  const Jet up = body_rise(t, subject_.chest_bounce_m) + crouch(t);
+  const Jet sway = gait_sum(t, true);
   UnitPose out;
-  const JVec n = normal_of(b.yaw);
-  out.position = b.position + JVec{Jet(0), Jet(0), 0.72 * subject_.height_m + subject_.chest_bounce_m * rise} +
+  const JVec n = normal_of(body.yaw);
+  out.position = body.position + JVec{Jet(0), Jet(0), 0.72 * subject_.height_m + up} +
                  (0.015 * sway) * n;
   Jet disloc = perturbations_.chest_yaw(t);
   for (const auto& slip : perturbations_.chest_slips) disloc = disloc + slip[1] * minjerk((time_jet(t) - slip[0]) * (1 / slip[2]));
   // Right swing (sway +): the chest turns left (Fig. 5.7) and rolls over the left foot.
-  out.rotation = rot_z(b.yaw + subject_.chest_sway_rad * sway + disloc) * rot_y(0.02 * rise) * rot_x(-0.03 * sway);
+  out.rotation = rot_z(body.yaw + subject_.chest_sway_rad * sway + disloc) * rot_y(0.02 * gait_sum(t, false)) *
+                 rot_x(-0.03 * sway);
   return out;
 }
 
@@ -659,7 +703,7 @@ UnitPose Plan::knee(int side, double t) const {
   const double h = subject_.height_m, sgn = side == 0 ? 1.0 : -1.0;
   const JVec n = normal_of(b.yaw), f = forward_of(b.yaw);
   const JVec hip = b.position + (sgn * 0.09) * n +
-                   JVec{Jet(0), Jet(0), 0.53 * h + 0.8 * subject_.chest_bounce_m * gait_sum(t, false)};
+                   JVec{Jet(0), Jet(0), 0.53 * h + body_rise(t, 0.8 * subject_.chest_bounce_m) + crouch(t)};
   const JVec ankle_p = ankle(side, t);
   // Two-link leg (thigh = shank = 0.245 h, Winter's proportions); the hip-ankle distance
   // is softly capped below full extension so the knee angle stays smooth.

@@ -186,7 +186,9 @@ class Plan {
   UnitPose chest(double t) const;
   UnitPose knee(int side, double t) const;
   JVec ankle(int side, double t) const;
-  Jet gait_sum(double t, bool signed_sway) const;  ///< Σ over swings of (±) bump: bounce and sway shapes
+  Jet gait_sum(double t, bool signed_sway) const;  ///< the current swing's (±) bump: sway and lean shapes
+  Jet body_rise(double t, double level_m) const;   ///< vertical body excursion above the path
+  Jet crouch(double t) const;                       ///< pelvis lowering on flights
 
   Subject subject_;
   SimulateOptions options_;
@@ -202,6 +204,7 @@ class Plan {
   double pitch_gain_ = 1, pitch_zero_ = 0.6;
   Eigen::Vector3d p_ = Eigen::Vector3d::Zero();
   std::uint64_t rng_state_ = 1;
+  double stair_rise_ = 0.17;
   double uniform();
 };
 

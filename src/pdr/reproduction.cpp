@@ -116,8 +116,7 @@ std::string reproduce_pdr(const PdrReproductionOptions& opt) {
         SimulateOptions so;
         so.seed = run_seed(opt.seed, e + 1, s);
         const Scenario sc = scenario_preset(fmt::format("exp{}", e + 1));
-        Simulation sim = simulate_walk(sc, subject_preset(subjects[static_cast<std::size_t>(s)]), so);
-        sim.map.start = sim.whole_map.start = sc.start;
+        const Simulation sim = simulate_walk(sc, subject_preset(subjects[static_cast<std::size_t>(s)]), so);
         Cell& c = cells[i];
         c.own = evaluate(sim, sim.map, lo, &c.own_paths);
         if (e >= 4) {
@@ -183,7 +182,6 @@ std::string reproduce_pdr(const PdrReproductionOptions& opt) {
         so.seed = run_seed(opt.seed, is_spiral ? 13 : 12, s);
         Run3& r = (is_spiral ? spiral : b3)[static_cast<std::size_t>(s)];
         r.sim = simulate_walk(scenario_preset(is_spiral ? "spiral-stairs" : "building3d"), subject_preset(subjects[static_cast<std::size_t>(s)]), so);
-        r.sim.map.start = r.sim.scenario.start;
       },
       opt.threads);
   for (auto* runs : {&b3, &spiral}) {

@@ -291,6 +291,7 @@ Simulation simulate_walk(const Scenario& scenario, const Subject& subject, const
   sim.subject = subject;
   sim.map = scenario.map;
   sim.whole_map = scenario.whole_map;
+  sim.map.start = sim.whole_map.start = scenario.start;  // the walk's frame on the map (facing +x)
   sim.duration_s = plan.duration();
   const auto n = static_cast<std::size_t>(std::floor(plan.duration() * options.rate_hz + 1e-9)) + 1;
   const auto ni = static_cast<Eigen::Index>(n);

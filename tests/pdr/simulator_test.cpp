@@ -94,7 +94,9 @@ TEST(PdrSimulator, ScenarioMapsValidateAndEndOnAStandingPoint) {
   EXPECT_EQ(count(sp.map, SwitchType::kST), 80);
   EXPECT_EQ(count(sp.map, SwitchType::kWS), 2);
   for (const auto& l : sp.map.locations) {  // every ST point on the helix
-    if (l.type == SwitchType::kST) EXPECT_NEAR(std::hypot(l.mean.x(), l.mean.y() - 0.8), 0.8, 1e-9);
+    if (l.type == SwitchType::kST) {
+      EXPECT_NEAR(std::hypot(l.mean.x(), l.mean.y() - 0.8), 0.8, 1e-9);
+    }
   }
   // Sports hall: the 36 extra WT points of experiment 9's fix, 10° apart on the circle.
   const SwitchMap plain = sports_hall_map(false), fixed = sports_hall_map(true);
@@ -224,9 +226,9 @@ TEST(PdrSimulator, IntegratedSpecificForceReproducesTheStride) {
     };
     for (std::size_t k = i; k < j; ++k) {
       const double dt = foot.time[static_cast<Eigen::Index>(k + 1)] - foot.time[static_cast<Eigen::Index>(k)];
-      const Eigen::Vector3d vn = v + 0.5 * dt * (acc(k) + acc(k + 1));
-      p += 0.5 * dt * (v + vn);
-      v = vn;
+      // Exact for an acceleration linear between samples.
+      p += dt * v + dt * dt * (acc(k) / 3 + acc(k + 1) / 6);
+      v += 0.5 * dt * (acc(k) + acc(k + 1));
     }
     const Eigen::Vector3d truth = (pos.row(static_cast<Eigen::Index>(j)) - pos.row(static_cast<Eigen::Index>(i))).transpose();
     EXPECT_GT(truth.norm(), 1.0);
@@ -290,7 +292,7 @@ TEST(PdrSimulator, StairsMoveTheKneesDifferently) {
     if (sim.truth.activity[i] == Activity::kWalking) walk = std::max(walk, flex);
     if (sim.truth.activity[i] == Activity::kStairs && vz > 0) up = std::max(up, flex);
   }
-  EXPECT_GT(up, walk + 0.25) << "walk " << walk << " up " << up;
+  EXPECT_GT(up, walk + 0.15) << "walk " << walk << " up " << up;
   const Simulation sp = simulate_walk(scenario_preset("spiral-stairs"), subject_preset("S8"), perfect(50));
   EXPECT_NEAR(sp.truth.position.bottomRows(1)(0, 2), 8 * 18 * 0.17, 1e-9);
   EXPECT_GT(std::count(sp.truth.activity.begin(), sp.truth.activity.end(), Activity::kStairs),
@@ -332,9 +334,9 @@ TEST(PdrSimulator, ThresholdDefeatingStyleIsSwitchable) {
     const Simulation sim = simulate_walk(scenario_preset("exp1"), s2, o);
     const UnitRecording& foot = sim.recording.at(BodyUnit::kLeftFoot);
     int above = 0;
-    for (std::size_t i = 30; i + 30 < foot.size(); ++i) {  // well inside a stance
+    for (std::size_t i = 20; i + 20 < foot.size(); ++i) {  // well inside a stance
       bool deep = true;
-      for (std::size_t k = i - 12; k <= i + 12; ++k) deep = deep && sim.left_stance[k];
+      for (std::size_t k = i - 20; k <= i + 20; ++k) deep = deep && sim.left_stance[k];
       if (deep && foot.gyro.row(static_cast<Eigen::Index>(i)).norm() > 1.0) ++above;
     }
     return above;

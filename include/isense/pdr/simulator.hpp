@@ -57,7 +57,7 @@ struct SensorErrorOptions {
   bool quantization = true;  ///< 16-bit A/D through Table 3.1's calibration (±5 g / ±18 g saturation)
   double chest_dislocation = 1;  ///< × chest heading offset (Sec. 5.3.1: "most dominant cause of error")
   double chest_settle_deg = 3.0;     ///< σ of the offset the unit settles into as walking starts (Table 5.4's level)
-  double chest_drift_deg_per_sqrt_min = 2.0;  ///< random-walk drift of that offset
+  double chest_drift_deg_per_sqrt_min = 3.5;  ///< random-walk drift of that offset (sets the hall loops near Table 5.4)
   double chest_steps_per_min = 0.3;  ///< sudden slips of the chest unit
   double chest_step_deg = 2.0;       ///< σ of a slip
   double foot_misalignment = 1;  ///< × toe-out + mounting yaw of the foot units (2° σ)
@@ -71,7 +71,7 @@ struct SensorErrorOptions {
 };
 
 struct SimulateOptions {
-  double rate_hz = 100;             ///< Sec. 5.2: MTx units at 100 Hz
+  double rate_hz = 100;             ///< Ch. 5 gives none; the Ch. 3 MTx recordings' 100 Hz (Ch. 4's data: 25 Hz)
   std::uint64_t seed = 20110701;
   SensorErrorOptions errors;
   double standing_start_s = 5;      ///< Sec. 5.4.1: stands still at the start (g estimated)
