@@ -98,8 +98,8 @@ ActivityTrack recognize_activities(const DeadReckoning& dr, const ActivityOption
   }
   if (stairs) {
     // Persistence rule (Sec. 5.4.1): a stairs or walking episode shorter than
-    // stairs_persistence_s is the classifier flickering. It keeps the label before it
-    // (walking if that was standing or turning, for a stairs blip), so it makes no WZ switch.
+    // stairs_persistence_s is the classifier flickering. It takes the locomotion label in
+    // force before it (walking at the start), so it makes no WZ switch.
     auto& lab = track.activity;
     for (Eigen::Index a0 = 0; a0 < n;) {
       Eigen::Index b = a0;
@@ -107,9 +107,17 @@ ActivityTrack recognize_activities(const DeadReckoning& dr, const ActivityOption
       const Activity cur = lab[static_cast<std::size_t>(a0)];
       const bool short_episode = dr.time[b - 1] - dr.time[a0] < o.stairs_persistence_s;
       if (short_episode && a0 > 0 && (cur == Activity::kStairs || cur == Activity::kWalking)) {
-        const Activity prev = lab[static_cast<std::size_t>(a0 - 1)];
-        if (cur == Activity::kStairs) std::fill(lab.begin() + a0, lab.begin() + b, prev == Activity::kStairs ? prev : Activity::kWalking);
-        else if (prev == Activity::kStairs) std::fill(lab.begin() + a0, lab.begin() + b, prev);
+        // The locomotion before it, looking past turns and stops (a turn on a spiral stair
+        // interrupts the stairs without ending them).
+        Activity before = Activity::kWalking;
+        for (Eigen::Index j = a0 - 1; j >= 0; --j) {
+          const Activity l = lab[static_cast<std::size_t>(j)];
+          if (l == Activity::kWalking || l == Activity::kStairs) {
+            before = l;
+            break;
+          }
+        }
+        std::fill(lab.begin() + a0, lab.begin() + b, before);
       }
       a0 = b;
     }

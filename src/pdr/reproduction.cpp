@@ -71,6 +71,12 @@ std::uint64_t run_seed(std::uint64_t seed, int experiment, int subject) {
   return seed + 1000003ULL * static_cast<std::uint64_t>(experiment) + 7919ULL * static_cast<std::uint64_t>(subject);
 }
 
+/// "12.3 % lower" / "45.6 % higher" for the change from a to b.
+std::string change(double a, double b) {
+  const double pct = 100 * (a - b) / a;
+  return pct >= 0 ? fmt::format("{:.1f} % lower", pct) : fmt::format("{:.1f} % higher", -pct);
+}
+
 double mean(const std::vector<double>& v) { return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); }
 
 /// One table row per experiment: per-subject values and their average.
@@ -238,8 +244,14 @@ std::string reproduce_pdr(const PdrReproductionOptions& opt) {
   s += fmt::format(
       "**Error reduction.** Outdoor experiments 1–4: {:.2f} → {:.2f} cm/m, {:.1f} % (thesis 1.92 → 0.14, 92.7 %). Indoor "
       "experiments 5–11: {:.2f} → {:.2f} cm/m, {:.1f} % (thesis 0.96 → 0.20, 79.1 %). Average reduction, the thesis's way "
-      "(mean of the two): **{:.1f} %** (thesis 86 %; target ≥ 80 %).\n\n",
-      out_z, out_w, red_out, in_z, in_w, red_in, 0.5 * (red_out + red_in));
+      "(mean of the two): **{:.1f} %** (thesis 86 %; target ≥ 80 %). Over all eleven experiments' averages: {:.2f} → {:.2f} "
+      "cm/m, {:.1f} % (thesis 1.31 → 0.18, 86 %).\n\n"
+      "Indoors our updates reach the thesis's level ({:.2f} against 0.20 cm/m) but our ZUPT-only hall errors are lower "
+      "({:.2f} against 0.96), so the same floor is a smaller reduction. The floor is the corners: the simulated walker "
+      "rounds each corner (0.6 m blend, docs/pdr_simulator.md) while its WT point sits on the corner, so every WT update "
+      "moves the path up to a quarter of a metre off the true one.\n\n",
+      out_z, out_w, red_out, in_z, in_w, red_in, 0.5 * (red_out + red_in), group_avg(zupt, 0, 11), group_avg(with, 0, 11),
+      100 * (group_avg(zupt, 0, 11) - group_avg(with, 0, 11)) / group_avg(zupt, 0, 11), in_w, in_z);
   // Time-aligned errors the thesis could not measure.
   s += "### Time-aligned errors (the simulator knows the position over time)\n\n| experiment | RMS ZUPT only (m) | RMS with updates (m) | "
        "final ZUPT only (m) | final with updates (m) | switches | updates |\n|---|---|---|---|---|---|---|\n";
@@ -264,10 +276,10 @@ std::string reproduce_pdr(const PdrReproductionOptions& opt) {
       "**The circle problem.** On the whole map, a turn detected on the 3.6 m circle (experiment 9) snaps to the nearest WT "
       "point of any shape. Experiment 9's average is {:.2f} cm/m on the whole map against {:.2f} cm/m on its own map; with "
       "36 extra WT points on the circle it is {:.2f} cm/m (thesis: 3.58 → 0.32). Over experiments 5–11: ZUPT only {:.2f}, "
-      "whole map {:.2f} ({:.1f} % lower), with the extra points {:.2f} cm/m ({:.1f} % lower; thesis 0.96 → 0.28, 70.8 %).\n\n",
+      "whole map {:.2f} ({}), with the extra points {:.2f} cm/m ({}; thesis 0.96 → 0.28, 70.8 % lower).\n\n",
       mean(std::vector<double>(whole[4].begin(), whole[4].end())), mean(std::vector<double>(with[8].begin(), with[8].end())),
-      mean(std::vector<double>(whole_x[4].begin(), whole_x[4].end())), whole_z, whole_w, 100 * (whole_z - whole_w) / whole_z, whole_xw,
-      100 * (whole_z - whole_xw) / whole_z);
+      mean(std::vector<double>(whole_x[4].begin(), whole_x[4].end())), whole_z, whole_w, change(whole_z, whole_w), whole_xw,
+      change(whole_z, whole_xw));
 
   auto three_d = [&](const char* title, const std::vector<Run3>& runs, double thesis_z, double thesis_w, double thesis_red) {
     std::string t = fmt::format("### {}\n\n| subject | ZUPT only | DSA k-NN: error | stairs acc. (%) | simulation k-NN: error | "
