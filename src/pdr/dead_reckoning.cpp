@@ -52,6 +52,27 @@ Eigen::VectorXd smooth_heading_between_steps(const Eigen::VectorXd& heading, con
   return out;
 }
 
+Eigen::VectorXd stride_moving_mean(const Eigen::VectorXd& heading, const std::vector<std::uint8_t>& stance) {
+  const Eigen::Index n = heading.size();
+  Eigen::VectorXd out = heading;
+  std::vector<Eigen::Index> edges;
+  for (std::size_t k = 1; k < stance.size(); ++k)
+    if (stance[k] && !stance[k - 1]) edges.push_back(static_cast<Eigen::Index>(k));
+  if (edges.size() < 2) return smooth_heading_between_steps(heading, stance);
+  Eigen::VectorXd prefix(n + 1);
+  prefix[0] = 0;
+  for (Eigen::Index k = 0; k < n; ++k) prefix[k + 1] = prefix[k] + heading[k];
+  std::size_t e = 0;
+  for (Eigen::Index k = edges[0]; k < n; ++k) {
+    while (e + 1 < edges.size() && edges[e + 1] <= k) ++e;
+    // The stride containing k; after the last edge, the last full stride's length.
+    const Eigen::Index len = e + 1 < edges.size() ? edges[e + 1] - edges[e] : edges[e] - edges[e - 1];
+    const Eigen::Index a = std::max<Eigen::Index>(0, k - len / 2), b = std::min<Eigen::Index>(n, a + len);
+    out[k] = (prefix[b] - prefix[a]) / static_cast<double>(b - a);
+  }
+  return out;
+}
+
 namespace {
 
 Eigen::VectorXd unwrapped_yaw(const UnitRecording& u) {
@@ -132,7 +153,9 @@ DeadReckoning dead_reckon(const Recording& recording, const DeadReckoningOptions
   }
   r.heading_unit = head->unit;
   r.heading_raw = head == &foot ? unwrapped_yaw(foot) : interpolate(head->time, unwrapped_yaw(*head), r.time);
-  r.heading = o.smooth_heading ? smooth_heading_between_steps(r.heading_raw, r.stance) : r.heading_raw;
+  r.heading = !o.smooth_heading   ? r.heading_raw
+              : o.heading_step_mean ? smooth_heading_between_steps(r.heading_raw, r.stance)
+                                    : stride_moving_mean(r.heading_raw, r.stance);
 
   // u(k) and the path of Eq. (5.15).
   r.increments = Eigen::MatrixX3d::Zero(n, 3);

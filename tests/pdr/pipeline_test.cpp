@@ -81,6 +81,22 @@ TEST(Heading, MeanBetweenRisingEdges) {
   EXPECT_EQ(out, want);
 }
 
+TEST(Heading, StrideMovingMeanCancelsSwayWithoutSteps) {
+  // Sway of one cycle per stride (100 samples) on a ramp: the centred one-stride mean
+  // returns the ramp (a linear trend is unchanged by a symmetric mean), the step mean a staircase.
+  const int n = 1000;
+  Eigen::VectorXd psi(n);
+  std::vector<std::uint8_t> st(n, 0);
+  for (int k = 0; k < n; ++k) {
+    psi[k] = 0.001 * k + 0.05 * std::sin(2 * kPi * k / 100.0);
+    st[static_cast<std::size_t>(k)] = k % 100 < 60;  // rising edges every 100 samples
+  }
+  const Eigen::VectorXd m = stride_moving_mean(psi, st);
+  for (int k = 100; k < 900; ++k) EXPECT_NEAR(m[k], 0.001 * (k - 0.5), 1e-9) << k;
+  const Eigen::VectorXd s = smooth_heading_between_steps(psi, st);
+  EXPECT_NEAR(s[150] - s[100], 0.0, 1e-12);  // constant within a stride
+}
+
 /// A dead-reckoning record straight along x at 1 m/s with a heading sequence.
 DeadReckoning straight(const Eigen::VectorXd& heading, const std::vector<std::uint8_t>& moving) {
   DeadReckoning dr;

@@ -25,7 +25,11 @@ struct DeadReckoningOptions {
   std::optional<BodyUnit> distance_foot;
   /// kChest falls back to kFoot when the recording has no chest unit.
   HeadingSource heading = HeadingSource::kChest;
-  bool smooth_heading = true;  ///< mean between rising edges of I_step (Fig. 5.7)
+  bool smooth_heading = true;  ///< remove the chest sway (Fig. 5.7); false: raw yaw
+  /// true: the thesis's mean between rising edges of I_step (piecewise constant per
+  /// stride); false: a moving mean over one stride centred on each sample, which cancels
+  /// the same sway without quantizing turns to stride steps (beyond the thesis).
+  bool heading_step_mean = true;
   /// g (m/s²); by default the mean navigation-frame z specific force over the initial
   /// standing (Sec. 5.4.1), at most `gravity_window_s`; 9.81 if the walk starts moving.
   std::optional<double> gravity;
@@ -55,6 +59,10 @@ DeadReckoning dead_reckon(const Recording& recording, const DeadReckoningOptions
 /// ψ replaced by its mean over each interval between consecutive rising edges (0→1) of
 /// `stance`, and from the last edge to the end; samples before the first edge unchanged.
 Eigen::VectorXd smooth_heading_between_steps(const Eigen::VectorXd& heading, const std::vector<std::uint8_t>& stance);
+
+/// ψ averaged over a window of one stride (the interval between the rising edges that
+/// contain the sample) centred on each sample; before the first edge unchanged.
+Eigen::VectorXd stride_moving_mean(const Eigen::VectorXd& heading, const std::vector<std::uint8_t>& stance);
 
 /// Values of (t, v) at times `at` by linear interpolation, held constant outside.
 Eigen::VectorXd interpolate(const Eigen::VectorXd& t, const Eigen::VectorXd& v, const Eigen::VectorXd& at);
