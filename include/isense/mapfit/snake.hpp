@@ -31,9 +31,10 @@ struct SnakeOptions {
   int error_every = 1;
   /// Stop (SnakeTermination::kDiverged) when re-spacing makes more points than this
   /// multiple of the initial count: with γ small against κ the explicit force step κ/γ
-  /// overshoots, the curve crumples and re-spacing splits every gap (×3 per step). The
-  /// best iterate so far is still returned. 0 = no limit.
-  double max_point_growth = 10.0;
+  /// overshoots, the curve crumples and re-spacing splits every gap (×3 per step). A
+  /// curve around a room has fewer points than the enclosing circle it starts from, so 4×
+  /// is already a crumpled one. The best iterate so far is still returned. 0 = no limit.
+  double max_point_growth = 4.0;
   /// Reproduce scikit-image 0.19 active_contour (periodic): fixed point count, no
   /// re-spacing, quadratic-spline force, tanh move cap, its convergence test. The
   /// potential is the same distance map U (image = −κU, w_line = 1, w_edge = 0).
