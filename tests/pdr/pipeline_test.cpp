@@ -5,11 +5,14 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
 #include "isense/core/error.hpp"
 #include "isense/pdr/activity.hpp"
+#include "isense/pdr/localize.hpp"
+#include "isense/pdr/simulator.hpp"
 #include "isense/pdr/dead_reckoning.hpp"
 #include "isense/pdr/path_error.hpp"
 #include "isense/pdr/smoother.hpp"
@@ -242,6 +245,67 @@ TEST(SwitchMap, ParsesAndRejectsBadMaps) {
   expect_error(R"({"dimension": 4, "switches": []})", "dimension");
   expect_error(R"({"switches": 3})", "switches");
   expect_error(R"([1, 2)", "JSON");
+}
+
+// ---- the whole pipeline on the simulator -------------------------------------------
+TEST(Localize, StraightWalkWithPerfectSensorsIsWithinOneCmPerMetre) {
+  SimulateOptions so;
+  so.errors.enabled = false;
+  const Simulation sim = simulate_walk(scenario_preset("exp1"), subject_preset("S3"), so);
+  LocalizeOptions lo;
+  lo.updates = false;
+  const Localization l = localize(sim.recording, sim.map, lo);
+  const PathErrors e = path_errors(sim.truth, l.time, l.zupt);
+  EXPECT_NEAR(e.path_length_m, 66.0, 0.5);
+  EXPECT_LT(e.error_cm_per_m, 1.0);
+  EXPECT_EQ(l.smoother.updates.size(), 0u);
+}
+
+TEST(Localize, UpdatesCutTheErrorAndEndOnTheFinalStop) {
+  const Simulation sim = simulate_walk(scenario_preset("exp3"), subject_preset("S2"));
+  const Localization l = localize(sim.recording, sim.map);
+  const PathErrors zupt = path_errors(sim.truth, l.time, l.zupt), with = path_errors(sim.truth, l.time, l.smoothed);
+  EXPECT_GT(l.smoother.updates.size(), 3u);
+  EXPECT_LT(with.error_cm_per_m, 0.5 * zupt.error_cm_per_m);
+  EXPECT_LT(with.final_m, 0.05);  // the walk ends standing on a WS point
+}
+
+TEST(Localize, RecordingWithoutQuaternionsGoesThroughTheAhrsFilter) {
+  Simulation sim = simulate_walk(scenario_preset("exp1"), subject_preset("S3"));
+  const Localization with_q = localize(sim.recording, sim.map);
+  for (UnitRecording& u : sim.recording.units) u.orientation.clear();
+  const Localization no_q = localize(sim.recording, sim.map);
+  EXPECT_EQ(no_q.orientation_estimated.size(), sim.recording.units.size());
+  const PathErrors a = path_errors(sim.truth, with_q.time, with_q.smoothed), b = path_errors(sim.truth, no_q.time, no_q.smoothed);
+  EXPECT_LT(b.error_cm_per_m, 1.0) << "device " << a.error_cm_per_m;
+  EXPECT_EQ(no_q.activities.switches.size(), with_q.activities.switches.size());
+}
+
+TEST(Localize, MalformedRecordingsGiveClearErrors) {
+  const Simulation sim = simulate_walk(scenario_preset("exp1"), subject_preset("S1"));
+  auto expect_error = [&](Recording r, const std::string& needle) {
+    try {
+      localize(r, sim.map);
+      ADD_FAILURE() << "no error, expected " << needle;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  Recording no_feet = sim.recording;
+  std::erase_if(no_feet.units, [](const UnitRecording& u) { return u.unit == BodyUnit::kLeftFoot || u.unit == BodyUnit::kRightFoot; });
+  expect_error(no_feet, "left_foot");
+  Recording unsorted = sim.recording;
+  std::swap(unsorted.units[0].time[10], unsorted.units[0].time[11]);
+  expect_error(unsorted, "not strictly increasing");
+  Recording nan = sim.recording;
+  nan.units[1].accel(50, 2) = std::numeric_limits<double>::quiet_NaN();
+  expect_error(nan, "non-finite");
+  Recording bad_q = sim.recording;
+  bad_q.units[2].orientation[7].coeffs() *= 1.1;
+  expect_error(bad_q, "norm");
+  Recording twice = sim.recording;
+  twice.units.push_back(twice.units[0]);
+  expect_error(twice, "two");
 }
 
 }  // namespace
