@@ -38,6 +38,7 @@ struct Outcome {
   double update_error = 0;
   std::size_t switches = 0, updates = 0;
   double stairs_accuracy = 0;  ///< % of samples whose stairs flag matches the truth (3-D runs)
+  std::size_t wrong_updates = 0;  ///< updates onto another location than the one nearest the true position
 };
 
 struct Paths {  // what a figure needs
@@ -62,6 +63,11 @@ Outcome evaluate(const Simulation& sim, const SwitchMap& map, const LocalizeOpti
       ok += (sim.truth.activity[j] == Activity::kStairs) == (l.stairs[static_cast<std::size_t>(k)] != 0);
     }
     o.stairs_accuracy = 100.0 * static_cast<double>(ok) / static_cast<double>(l.time.size());
+  }
+  for (const PositionUpdate& u : l.smoother.updates) {
+    Eigen::Vector3d p;
+    for (int c = 0; c < 3; ++c) p[c] = interpolate(sim.truth.time, sim.truth.position.col(c), Eigen::VectorXd::Constant(1, l.time[static_cast<Eigen::Index>(u.index)]))[0];
+    o.wrong_updates += map.nearest(u.type, p) != u.location;
   }
   if (paths) *paths = {sim.truth.position, l.zupt, l.smoothed, l.causal};
   return o;
@@ -265,7 +271,13 @@ std::string reproduce_pdr(const PdrReproductionOptions& opt) {
     s += fmt::format("| {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.1f} | {:.1f} |\n", e + 1, rz / kSubjects, rw / kSubjects, fz / kSubjects,
                      fw / kSubjects, sw / kSubjects, up / kSubjects);
   }
-  s += "\nMeans over the eight subjects.\n\n";
+  {
+    std::size_t wrong = 0, total = 0;
+    for (const Cell& c : cells) wrong += c.own.wrong_updates, total += c.own.updates;
+    s += fmt::format("\nMeans over the eight subjects. Of the {} position updates on the per-experiment maps, {} went to another "
+                     "location than the one nearest the walker's true position.\n\n",
+                     total, wrong);
+  }
 
   s += "## Experiments 5–11 on the whole sports-hall map (Tables 5.7–5.9)\n\n";
   const std::vector<double> twh(kThesisWhole.begin(), kThesisWhole.end()), twx(kThesisWholeExtra.begin(), kThesisWholeExtra.end());
@@ -283,8 +295,8 @@ std::string reproduce_pdr(const PdrReproductionOptions& opt) {
 
   auto three_d = [&](const char* title, const std::vector<Run3>& runs, double thesis_z, double thesis_w, double thesis_red) {
     std::string t = fmt::format("### {}\n\n| subject | ZUPT only | DSA k-NN: error | stairs acc. (%) | simulation k-NN: error | "
-                                "stairs acc. (%) | foot height: error | stairs acc. (%) | updates (DSA / sim / height) |\n"
-                                "|---|---|---|---|---|---|---|---|---|\n",
+                                "stairs acc. (%) | foot height: error | stairs acc. (%) | updates (DSA / sim / height) | wrong updates (height) |\n"
+                                "|---|---|---|---|---|---|---|---|---|---|\n",
                                 title);
     std::array<double, 7> sum{};
     for (int k = 0; k < kSubjects; ++k) {
@@ -292,12 +304,14 @@ std::string reproduce_pdr(const PdrReproductionOptions& opt) {
       const std::array<double, 7> v = {r.dsa.zupt.error_cm_per_m, r.dsa.with.error_cm_per_m, r.dsa.stairs_accuracy,
                                        r.simtrained.with.error_cm_per_m, r.simtrained.stairs_accuracy, r.height.with.error_cm_per_m,
                                        r.height.stairs_accuracy};
-      t += fmt::format("| {} | {:.2f} | {:.2f} | {:.1f} | {:.2f} | {:.1f} | {:.2f} | {:.1f} | {} / {} / {} |\n", subjects[static_cast<std::size_t>(k)],
-                       v[0], v[1], v[2], v[3], v[4], v[5], v[6], r.dsa.updates, r.simtrained.updates, r.height.updates);
+      t += fmt::format("| {} | {:.2f} | {:.2f} | {:.1f} | {:.2f} | {:.1f} | {:.2f} | {:.1f} | {} / {} / {} | {} |\n", subjects[static_cast<std::size_t>(k)],
+                       v[0], v[1], v[2], v[3], v[4], v[5], v[6], r.dsa.updates, r.simtrained.updates, r.height.updates, r.height.wrong_updates);
       for (std::size_t i = 0; i < 7; ++i) sum[i] += v[i] / kSubjects;
     }
-    t += fmt::format("| average | {:.2f} | {:.2f} | {:.1f} | {:.2f} | {:.1f} | {:.2f} | {:.1f} | |\n\n", sum[0], sum[1], sum[2], sum[3], sum[4],
-                     sum[5], sum[6]);
+    std::size_t wrong = 0, total = 0;
+    for (const Run3& r : runs) wrong += r.height.wrong_updates, total += r.height.updates;
+    t += fmt::format("| average | {:.2f} | {:.2f} | {:.1f} | {:.2f} | {:.1f} | {:.2f} | {:.1f} | | {} of {} |\n\n", sum[0], sum[1], sum[2], sum[3],
+                     sum[4], sum[5], sum[6], wrong, total);
     auto red = [&](double w) { return 100 * (sum[0] - w) / sum[0]; };
     t += fmt::format("Errors in cm/m. Reduction with updates: {:.1f} % (DSA-trained k-NN, the thesis's method), {:.1f} % "
                      "(simulation-trained k-NN), **{:.1f} %** (foot height). Thesis {:.2f} → {:.2f} cm/m, {:.0f} %; target ≥ 85 %.\n\n",
@@ -312,6 +326,15 @@ std::string reproduce_pdr(const PdrReproductionOptions& opt) {
                    full_data ? "full" : "embedded subset of the");
   s += three_d("Two-floor building (Table 5.10's switch points)", b3, 4.44, 0.35, 92.1);
   s += three_d("Spiral stairs, eight storeys (80 ST points)", spiral, 2.08, 0.24, 88);
+  s += "**Why 3-D falls short of the thesis's reductions.**\n\n"
+       "- Our ZUPT-only errors are a third to a half of the thesis's (4.44 and 2.08 cm/m), so the same post-update floor "
+       "is a smaller reduction.\n"
+       "- The floor comes from two things:\n"
+       "  - Updates onto the wrong point (the last column). In the building, the forward estimate can drift more than "
+       "half the 3 m between neighbouring WT points before a long corridor's end; on the spiral, the ST points are "
+       "0.5 m apart.\n"
+       "  - The recognition's lag. The stairs-to-walking switch comes up to a second after the last riser (the 2-s "
+       "height window, the 5-s k-NN window), so a correct WZ update still moves the walker back to the stairs' end.\n\n";
 
   if (!opt.figures_dir.empty()) {
     std::filesystem::create_directories(opt.figures_dir);
