@@ -1,5 +1,7 @@
 #include "isense/imu/recording_io.hpp"
 
+#include "core/text_fields.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -45,13 +47,16 @@ constexpr std::size_t kWriteChunkBytes = 1 << 20;
 constexpr std::size_t kRowsBeforeReserve = 1024;
 constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
 
-bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && is_blank(s.front())) s.remove_prefix(1);
-  while (!s.empty() && is_blank(s.back())) s.remove_suffix(1);
-  return s;
+using core::text::equal_nocase;
+using core::text::is_number;
+using core::text::trim;
+using core::text::unquote;
+// A header without a delimiter is a single column.
+char detect_delimiter(std::string_view line) { return core::text::detect_delimiter(line, '\0'); }
+void split(std::string_view line, char delim, std::vector<std::string_view>& fields) {
+  core::text::split(line, delim, fields, trim);
 }
+
 
 bool is_comment(std::string_view trimmed) { return trimmed.starts_with('#') || trimmed.starts_with("//"); }
 
@@ -59,35 +64,6 @@ std::string_view comment_text(std::string_view trimmed) {
   return trim(trimmed.substr(trimmed.starts_with('#') ? 1 : 2));
 }
 
-/// The header decides: a tab, else a semicolon, else a comma; none = a single column.
-char detect_delimiter(std::string_view line) {
-  for (char d : {'\t', ';', ','})
-    if (line.find(d) != std::string_view::npos) return d;
-  return '\0';
-}
-
-void split(std::string_view line, char delim, std::vector<std::string_view>& fields) {
-  fields.clear();
-  for (;;) {
-    const std::size_t end = line.find(delim);
-    fields.push_back(trim(line.substr(0, end)));
-    if (end == std::string_view::npos) return;
-    line.remove_prefix(end + 1);
-  }
-}
-
-bool is_number(std::string_view s) {
-  if (s.starts_with('+') || s.starts_with('-')) s.remove_prefix(1);
-  double v = 0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  return !s.empty() && ec != std::errc::invalid_argument && ptr == s.data() + s.size();
-}
-
-bool equal_nocase(std::string_view a, std::string_view b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
-         });
-}
 
 bool is_time_name(std::string_view name) {
   for (std::string_view t : {"time", "t", "time_s", "timestamp"})
@@ -95,9 +71,6 @@ bool is_time_name(std::string_view name) {
   return false;
 }
 
-std::string_view unquote(std::string_view s) {
-  return s.size() >= 2 && s.front() == '"' && s.back() == '"' ? s.substr(1, s.size() - 2) : s;
-}
 
 enum class Role { channel, time, packet_counter, sample_time_fine, skipped };
 

@@ -1,5 +1,7 @@
 #include "isense/pdr/recording_io.hpp"
 
+#include "core/text_fields.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -63,24 +65,14 @@ constexpr std::array<FieldSpec, kFields> kSpecs = {{
     {"yaw", &ColumnMap::yaw, {"yaw", "euler_z"}},
 }};
 
-bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && is_blank(s.front())) s.remove_prefix(1);
-  while (!s.empty() && is_blank(s.back())) s.remove_suffix(1);
-  return s;
-}
+using core::text::equal_nocase;
+using core::text::is_number;
+using core::text::trim;
 
-std::string_view unquote(std::string_view s) {
-  s = trim(s);
-  return s.size() >= 2 && s.front() == '"' && s.back() == '"' ? trim(s.substr(1, s.size() - 2)) : s;
-}
+/// A field as written, blanks and one pair of quotes removed.
+std::string_view unquote(std::string_view s) { return trim(core::text::unquote(trim(s))); }
 
-bool equal_nocase(std::string_view a, std::string_view b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
-         });
-}
 
 bool contains_nocase(std::string_view text, std::string_view word) {
   for (std::size_t i = 0; i + word.size() <= text.size(); ++i)
@@ -88,29 +80,11 @@ bool contains_nocase(std::string_view text, std::string_view word) {
   return false;
 }
 
-/// The header decides: a tab, else a semicolon, else a comma.
-char detect_delimiter(std::string_view line) {
-  for (char d : {'\t', ';', ','})
-    if (line.find(d) != std::string_view::npos) return d;
-  return ',';
-}
-
+char detect_delimiter(std::string_view line) { return core::text::detect_delimiter(line, ','); }
 void split(std::string_view line, char delim, std::vector<std::string_view>& fields) {
-  fields.clear();
-  for (;;) {
-    const std::size_t end = line.find(delim);
-    fields.push_back(unquote(line.substr(0, end)));
-    if (end == std::string_view::npos) return;
-    line.remove_prefix(end + 1);
-  }
+  core::text::split(line, delim, fields, unquote);
 }
 
-bool is_number(std::string_view s) {
-  if (s.starts_with('+') || s.starts_with('-')) s.remove_prefix(1);
-  double v = 0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  return !s.empty() && ec != std::errc::invalid_argument && ptr == s.data() + s.size();
-}
 
 std::uint64_t parse_counter(std::string_view text, std::uint64_t modulus, const std::string& file, std::size_t line,
                             const std::string& field) {
