@@ -42,7 +42,7 @@ struct Outcome {
 };
 
 struct Paths {  // what a figure needs
-  Eigen::MatrixX3d truth, zupt, smoothed, forward;
+  Eigen::MatrixX3d truth, zupt, smoothed;
 };
 
 Outcome evaluate(const Simulation& sim, const SwitchMap& map, const LocalizeOptions& lo, Paths* paths) {
@@ -69,7 +69,7 @@ Outcome evaluate(const Simulation& sim, const SwitchMap& map, const LocalizeOpti
     for (int c = 0; c < 3; ++c) p[c] = interpolate(sim.truth.time, sim.truth.position.col(c), Eigen::VectorXd::Constant(1, l.time[static_cast<Eigen::Index>(u.index)]))[0];
     o.wrong_updates += map.nearest(u.type, p) != u.location;
   }
-  if (paths) *paths = {sim.truth.position, l.zupt, l.smoothed, l.causal};
+  if (paths) *paths = {sim.truth.position, l.zupt, l.smoothed};
   return o;
 }
 
