@@ -2,6 +2,8 @@
 // Design notes: docs/distance_transform.md.
 #include "isense/core/distance_transform.hpp"
 
+#include "core/bilinear.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -288,17 +290,7 @@ void central_differences(const double* v, double* out, std::size_t n, std::size_
   out[(n - 1) * stride] = (v[(n - 1) * stride] - v[(n - 2) * stride]) / resolution;
 }
 
-/// Lower cell index and fraction of a continuous coordinate clamped to [0, n − 1].
-void locate(double t, std::size_t n, std::size_t& i0, double& frac) {
-  if (n == 1) {
-    i0 = 0;
-    frac = 0.0;
-    return;
-  }
-  t = std::clamp(t, 0.0, static_cast<double>(n - 1));
-  i0 = std::min(static_cast<std::size_t>(t), n - 2);
-  frac = t - static_cast<double>(i0);
-}
+using detail::locate;
 
 }  // namespace
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/bilinear.hpp"
 #include "isense/core/distance_transform.hpp"
 
 namespace isense::mapfit::detail {
@@ -41,19 +42,7 @@ double SnakePotential::grad_y(std::size_t r, std::size_t c) const {
   return (v[(r + 1) * cols_] - v[(r - 1) * cols_]) / 2.0;
 }
 
-namespace {
-/// Lower cell index and fraction, clamped to [0, n − 1] (DistanceSampler's locate).
-void locate(double t, std::size_t n, std::size_t& i0, double& frac) {
-  if (n == 1) {
-    i0 = 0;
-    frac = 0.0;
-    return;
-  }
-  t = std::clamp(t, 0.0, static_cast<double>(n - 1));
-  i0 = std::min(static_cast<std::size_t>(t), n - 2);
-  frac = t - static_cast<double>(i0);
-}
-}  // namespace
+using core::detail::locate;  // the cell lookup DistanceSampler uses
 
 Eigen::Vector2d SnakePotential::gradient(double x, double y) const {
   std::size_t c0 = 0, r0 = 0;

@@ -1,5 +1,7 @@
 #include "isense/pdr/truth_io.hpp"
 
+#include "core/text_fields.hpp"
+
 #include <fmt/format.h>
 
 #include <fstream>
@@ -14,22 +16,9 @@ namespace isense::pdr {
 
 namespace {
 std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (const char c : line) {
-    if (c == ',') {
-      out.push_back(cur);
-      cur.clear();
-    } else if (c != '\r') {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  for (auto& s : out) {
-    const auto a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
-    s = a == std::string::npos ? "" : s.substr(a, b - a + 1);
-  }
-  return out;
+  std::vector<std::string_view> views;
+  core::text::split(line, ',', views, core::text::trim);
+  return {views.begin(), views.end()};
 }
 }  // namespace
 

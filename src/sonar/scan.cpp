@@ -1,6 +1,8 @@
 // The echo log: one CSV line per echo (include/isense/sonar/scan.hpp).
 #include "isense/sonar/scan.hpp"
 
+#include "core/text_fields.hpp"
+
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -26,20 +28,12 @@ std::string header_line() {
   return h;
 }
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
+using core::text::trim;
 
 std::vector<std::string_view> split(std::string_view line) {
   std::vector<std::string_view> f;
-  for (std::size_t start = 0;;) {
-    const std::size_t comma = line.find(',', start);
-    f.push_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
-    if (comma == std::string_view::npos) return f;
-    start = comma + 1;
-  }
+  core::text::split(line, ',', f, trim);
+  return f;
 }
 
 int parse_id(std::string_view s, const std::string& file, std::size_t line, const char* field) {
