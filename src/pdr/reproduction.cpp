@@ -45,6 +45,17 @@ struct Paths {  // what a figure needs
   Eigen::MatrixX3d truth, zupt, smoothed;
 };
 
+/// The true activity at each of `times` (the truth sample at or before it).
+std::vector<Activity> truth_activity_at(const Truth& truth, const Eigen::VectorXd& times) {
+  std::vector<Activity> out(static_cast<std::size_t>(times.size()));
+  std::size_t j = 0;
+  for (Eigen::Index k = 0; k < times.size(); ++k) {
+    while (j + 1 < static_cast<std::size_t>(truth.time.size()) && truth.time[static_cast<Eigen::Index>(j + 1)] <= times[k]) ++j;
+    out[static_cast<std::size_t>(k)] = truth.activity[j];
+  }
+  return out;
+}
+
 Outcome evaluate(const Simulation& sim, const SwitchMap& map, const LocalizeOptions& lo, Paths* paths) {
   const Localization l = localize(sim.recording, map, lo);
   PathErrorOptions eo;
@@ -56,12 +67,9 @@ Outcome evaluate(const Simulation& sim, const SwitchMap& map, const LocalizeOpti
   o.switches = l.activities.switches.size();
   o.updates = l.smoother.updates.size();
   if (!l.stairs.empty()) {
-    std::size_t ok = 0, j = 0;
-    const Eigen::VectorXd& tt = sim.truth.time;
-    for (Eigen::Index k = 0; k < l.time.size(); ++k) {
-      while (j + 1 < static_cast<std::size_t>(tt.size()) && tt[static_cast<Eigen::Index>(j + 1)] <= l.time[k]) ++j;
-      ok += (sim.truth.activity[j] == Activity::kStairs) == (l.stairs[static_cast<std::size_t>(k)] != 0);
-    }
+    const std::vector<Activity> truth = truth_activity_at(sim.truth, l.time);
+    std::size_t ok = 0;
+    for (std::size_t k = 0; k < truth.size(); ++k) ok += (truth[k] == Activity::kStairs) == (l.stairs[k] != 0);
     o.stairs_accuracy = 100.0 * static_cast<double>(ok) / static_cast<double>(l.time.size());
   }
   for (const PositionUpdate& u : l.smoother.updates) {
@@ -196,34 +204,34 @@ std::string reproduce_pdr(const PdrReproductionOptions& opt) {
         r.sim = simulate_walk(scenario_preset(is_spiral ? "spiral-stairs" : "building3d"), subject_preset(subjects[static_cast<std::size_t>(s)]), so);
       },
       opt.threads);
+  // The simulation-trained stairs models, one per held-out subject, trained once on the
+  // other seven subjects' building walks and used for both 3-D scenarios.
+  std::vector<std::vector<Activity>> knee_labels(kSubjects);
+  for (std::size_t o = 0; o < kSubjects; ++o)
+    knee_labels[o] = truth_activity_at(b3[o].sim.truth, b3[o].sim.recording.at(BodyUnit::kRightKnee).time);
+  std::vector<StairsClassifier> sim_models(kSubjects);
+  core::parallel_for(
+      kSubjects,
+      [&](std::size_t s) {
+        std::vector<const Recording*> recs;
+        std::vector<std::vector<Activity>> labels;
+        for (std::size_t o = 0; o < kSubjects; ++o) {
+          if (o == s) continue;  // leave this subject out
+          recs.push_back(&b3[o].sim.recording);
+          labels.push_back(knee_labels[o]);
+        }
+        sim_models[s].train_recordings(recs, labels);
+      },
+      opt.threads);
   for (auto* runs : {&b3, &spiral}) {
     core::parallel_for(
         kSubjects,
         [&](std::size_t s) {
           Run3& r = (*runs)[s];
-          // Leave this subject out of the simulated training set.
-          std::vector<const Recording*> recs;
-          std::vector<std::vector<Activity>> labels;
-          std::vector<std::vector<Activity>> store;
-          for (std::size_t o = 0; o < kSubjects; ++o) {
-            if (o == s) continue;
-            const Simulation& other = b3[o].sim;
-            const UnitRecording& knee = other.recording.at(BodyUnit::kRightKnee);
-            std::vector<Activity> lab(knee.size());
-            std::size_t j = 0;
-            for (Eigen::Index k = 0; k < knee.time.size(); ++k) {
-              while (j + 1 < static_cast<std::size_t>(other.truth.time.size()) && other.truth.time[static_cast<Eigen::Index>(j + 1)] <= knee.time[k]) ++j;
-              lab[static_cast<std::size_t>(k)] = other.truth.activity[j];
-            }
-            recs.push_back(&other.recording);
-            labels.push_back(std::move(lab));
-          }
-          StairsClassifier sim_model;
-          sim_model.train_recordings(recs, labels);
           LocalizeOptions l3 = lo;
           l3.stairs = &dsa_model;
           r.dsa = evaluate(r.sim, r.sim.map, l3, nullptr);
-          l3.stairs = &sim_model;
+          l3.stairs = &sim_models[s];
           r.simtrained = evaluate(r.sim, r.sim.map, l3, nullptr);
           l3.stairs_from_height = true;
           r.height = evaluate(r.sim, r.sim.map, l3, &r.paths);
