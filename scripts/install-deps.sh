@@ -6,7 +6,7 @@ pkgs=(
   build-essential cmake pkg-config
   libeigen3-dev libcli11-dev nlohmann-json3-dev libfmt-dev libnanoflann-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libsvm-dev libfftw3-dev libceres-dev libboost-dev libarchive-dev liblapack-dev
+  libsvm-dev libxgboost-dev libfftw3-dev libceres-dev libboost-dev libarchive-dev liblapack-dev
   libplplot-dev plplot-driver-cairo fonts-dejavu-core
   python3-numpy python3-scipy python3-sklearn libsvm-tools xz-utils
 )

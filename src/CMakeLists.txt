@@ -3,11 +3,11 @@ add_library(isense::isense ALIAS isense)
 target_compile_features(isense PUBLIC cxx_std_20)
 target_include_directories(isense
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${PROJECT_SOURCE_DIR}/src ${NANOFLANN_INCLUDE_DIR} ${LIBSVM_INCLUDE_DIR})
+  PRIVATE ${PROJECT_SOURCE_DIR}/src ${NANOFLANN_INCLUDE_DIR} ${LIBSVM_INCLUDE_DIR} ${XGBOOST_INCLUDE_DIR})
 target_link_libraries(isense
   PUBLIC Eigen3::Eigen
   PRIVATE $<BUILD_INTERFACE:isense_warnings> Threads::Threads nlohmann_json::nlohmann_json fmt::fmt
-          Ceres::ceres LibArchive::LibArchive Boost::headers PkgConfig::FFTW3 PkgConfig::PLPLOT ${LIBSVM_LIBRARY} LAPACK::LAPACK)
+          Ceres::ceres LibArchive::LibArchive Boost::headers PkgConfig::FFTW3 PkgConfig::PLPLOT ${LIBSVM_LIBRARY} ${XGBOOST_LIBRARY} LAPACK::LAPACK)
 set_target_properties(isense PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 target_compile_definitions(isense PRIVATE ISENSE_VERSION="${PROJECT_VERSION}")
 

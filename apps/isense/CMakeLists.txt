@@ -7,6 +7,7 @@ add_executable(isense_cli
   cmd_map_reproduce.cpp
   cmd_har.cpp
   har_json.cpp
+  har_stream.cpp
   cmd_demo.cpp
   cmd_report.cpp
   cmd_pdr.cpp

@@ -7,11 +7,15 @@
 
 #include "cli_common.hpp"
 #include "har_json.hpp"
+#include "har_stream.hpp"
 #include "isense/core/atomic_file.hpp"
 #include "isense/core/error.hpp"
 #include "isense/har/dataset.hpp"
 #include "isense/har/evaluation.hpp"
+#include "isense/har/beyond_report.hpp"
 #include "isense/har/experiments.hpp"
+#include "isense/har/feature_sets.hpp"
+#include "isense/har/invariant_features.hpp"
 #include "isense/har/features.hpp"
 #include "isense/har/model_file.hpp"
 #include "isense/har/reproduction.hpp"
@@ -54,7 +58,7 @@ struct ModelArgs {
   har::ClassifierOptions copt;
   void add(CLI::App* app, bool with_classifier = true) {
     if (with_classifier)
-      app->add_option("--classifier", classifier, "bdm, rba, lsm, knn, dtw1, dtw2, svm, ann")
+      app->add_option("--classifier", classifier, "bdm, rba, lsm, knn, dtw1, dtw2, svm, ann, lda, rqda, rf, xgb")
           ->check(CLI::IsMember(har::classifier_names()))
           ->capture_default_str();
     app->add_option("--reduce", reduce, "none | pca:N | sffs:N | sbfs:N")->capture_default_str();
@@ -64,6 +68,13 @@ struct ModelArgs {
     app->add_option("--svm-c", copt.svm_c, "SVM cost C")->capture_default_str();
     app->add_flag("--svm-ovo", copt.svm_one_vs_one, "LIBSVM's one-versus-one instead of one-versus-rest");
     app->add_option("--dtw-window", copt.dtw_window, "DTW Sakoe-Chiba band (-1 = none)")->capture_default_str();
+    app->add_option("--xgb-rounds", copt.xgb_rounds, "XGBoost boosting rounds")->capture_default_str();
+    app->add_option("--xgb-depth", copt.xgb_max_depth, "XGBoost tree depth")->capture_default_str();
+    app->add_option("--xgb-eta", copt.xgb_eta, "XGBoost learning rate")->capture_default_str();
+    app->add_option("--rf-trees", copt.rf_trees, "Random forest size")->capture_default_str();
+    app->add_option("--lda-shrinkage", copt.lda_shrinkage, "LDA covariance shrinkage in [0,1]")->capture_default_str();
+    app->add_option("--rqda-lambda", copt.rqda_lambda, "RDA: class vs pooled covariance mix")->capture_default_str();
+    app->add_option("--rqda-gamma", copt.rqda_gamma, "RDA: shrinkage toward a scaled identity")->capture_default_str();
   }
   har::PipelineOptions pipeline(const Context& ctx) const {
     har::PipelineOptions p;
@@ -125,7 +136,50 @@ struct EvalArgs {
   ModelArgs model;
   std::string cv = "pfold", mode = "thesis";
   int repeats = 10, folds = 10;
+  std::string track, recipe, features = har::kInvariantFeatureSet;
 };
+
+// `evaluate --track`: the subject-L1O tracks of issue 8 (docs/har-beyond.md).
+void run_track(const EvalArgs& a, const Context& ctx) {
+  if (a.cv != "l1o") throw UsageError("--track and --recipe need --cv l1o (subject-based leave-one-out)");
+  har::Track track;
+  try {
+    track = har::parse_track(a.track.empty() ? "inductive" : a.track);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--track: ") + e.what());
+  }
+  har::Recipe recipe;
+  try {
+    if (!a.recipe.empty()) recipe = har::find_recipe(a.recipe);
+    else recipe = har::single_recipe(a.model.classifier, a.features, a.model.classifier_options(ctx));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  recipe.options.seed = ctx.seed;
+  const har::Dataset d = a.data.load();
+  const Eigen::MatrixXd x = har::extract_feature_set(recipe.feature_set, d, ctx.threads);
+  har::TrackOptions opt;
+  opt.threads = ctx.threads;
+  opt.seed = ctx.seed;
+  const har::TrackResult r = har::evaluate_track(d, x, recipe, track, opt);
+  if (ctx.json) {
+    print_json(to_json(r));
+    return;
+  }
+  std::cout << fmt::format("{} ({}), subject L1O, {} track: {:.2f} % ± {:.2f}, {} segments\n", r.recipe,
+                           r.feature_set, r.track, r.accuracy, r.std, d.size());
+  std::string per;
+  for (std::size_t i = 0; i < r.subjects.size(); ++i) per += fmt::format(" p{} {:.1f}", r.subjects[i] + 1, r.per_subject[i]);
+  std::cout << "per subject:" << per << '\n';
+  if (!r.chosen.empty()) {
+    std::string c;
+    for (double v : r.chosen) c += fmt::format(" {:g}", v);
+    std::cout << "nested-CV shrinkage per fold:" << c << '\n';
+  }
+  std::cout << fmt::format("train {:.2f} s on the training subjects, predict {:.3f} ms/segment (one core, with "
+                           "features), model {} bytes\n",
+                           r.train_seconds, r.predict_ms, r.model_bytes);
+}
 
 void add_evaluate(CLI::App* har, Context& ctx) {
   auto a = std::make_shared<EvalArgs>();
@@ -137,7 +191,12 @@ void add_evaluate(CLI::App* har, Context& ctx) {
       ->check(CLI::IsMember({"thesis", "strict"}))->capture_default_str();
   cmd->add_option("--repeats", a->repeats, "Repetitions of RRSS / P-fold")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_option("--folds", a->folds, "P of P-fold")->check(CLI::Range(2, 1000))->capture_default_str();
+  cmd->add_option("--track", a->track, "Subject L1O track: inductive or calibrated (issue 8; needs --cv l1o)");
+  cmd->add_option("--recipe", a->recipe, "A named method of docs/results/har-beyond.md, or best (implies --track)");
+  cmd->add_option("--features", a->features, "Feature set for --track without --recipe: altun2011-1170 or "
+                                             "isense-invariant-v1")->capture_default_str();
   on_run(cmd, ctx, [a, &ctx] {
+    if (!a->track.empty() || !a->recipe.empty()) return run_track(*a, ctx);
     const har::Dataset d = a->data.load();
     const Eigen::MatrixXd raw = har::extract_features(d, ctx.threads);
     har::EvaluationOptions opt;
@@ -166,27 +225,79 @@ void add_train(CLI::App* har, Context& ctx) {
   auto data = std::make_shared<DataArgs>();
   auto model = std::make_shared<ModelArgs>();
   auto out = std::make_shared<std::string>();
+  auto recipe_name = std::make_shared<std::string>();
   auto* cmd = har->add_subcommand("train", "Train a model on all given segments and save it");
   data->add(cmd);
   model->add(cmd);
   cmd->add_option("--out", *out, "Model file")->required();
-  on_run(cmd, ctx, [data, model, out, &ctx] {
+  cmd->add_option("--recipe", *recipe_name,
+                  "A named single-classifier method, or best: the default model (hyper-parameters by L1O over "
+                  "the training subjects; overrides --classifier/--reduce)");
+  on_run(cmd, ctx, [data, model, out, recipe_name, &ctx] {
     const har::Dataset d = data->load();
-    const auto m = har::train_model(d, model->classifier, model->pipeline(ctx), model->classifier_options(ctx));
+    har::TrainedModel m;
+    nlohmann::json extra = nlohmann::json::object();
+    if (!recipe_name->empty()) {
+      har::Recipe recipe;
+      try {
+        recipe = har::find_recipe(*recipe_name);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--recipe: ") + e.what());
+      }
+      if (recipe.members.size() != 1)
+        throw UsageError("--recipe " + recipe.name + " is an ensemble; a model file holds one classifier");
+      recipe.options.seed = ctx.seed;
+      const Eigen::MatrixXd x = har::extract_feature_set(recipe.feature_set, d, ctx.threads);
+      double shrinkage = -1;
+      har::ClassifierOptions o = har::select_options(d, x, recipe, ctx.threads, &shrinkage);
+      har::PipelineOptions p;
+      p.scaling = har::Scaling::ZScore;
+      p.reduce = har::ReduceSpec::parse("none");
+      p.rescale_reduced = false;
+      p.threads = ctx.threads;
+      m = har::train_model(d, recipe.members[0], p, o, recipe.feature_set);
+      extra["recipe"] = recipe.name;
+      if (shrinkage >= 0) extra["lda_shrinkage"] = shrinkage;
+    } else {
+      m = har::train_model(d, model->classifier, model->pipeline(ctx), model->classifier_options(ctx));
+    }
     har::save_model(*out, m);
-    if (ctx.json) print_json({{"model", *out}, {"classifier", m.classifier_name}, {"segments", d.size()},
-                              {"features", m.pipeline.output_dim()}});
-    else std::cout << fmt::format("trained {} on {} segments -> {}\n", m.classifier_name, d.size(), *out);
+    if (ctx.json) {
+      nlohmann::json j{{"model", *out}, {"classifier", m.classifier_name}, {"feature_set", m.feature_set},
+                       {"segments", d.size()}, {"features", m.pipeline.output_dim()}};
+      j.update(extra);
+      print_json(j);
+    } else {
+      std::cout << fmt::format("trained {} on {} segments ({}) -> {}\n", m.classifier_name, d.size(), m.feature_set, *out);
+      if (extra.contains("lda_shrinkage"))
+        std::cout << fmt::format("shrinkage {} chosen by L1O over the training subjects\n", extra["lda_shrinkage"].get<double>());
+    }
   });
 }
 
 void add_predict(CLI::App* har, Context& ctx) {
   auto model_path = std::make_shared<std::string>();
   auto in = std::make_shared<std::string>();
-  auto* cmd = har->add_subcommand("predict", "Predict the activity of 5-s segments with a saved model");
+  auto stream = std::make_shared<bool>(false);
+  auto follow = std::make_shared<bool>(false);
+  auto idle = std::make_shared<double>(10.0);
+  auto* cmd = har->add_subcommand("predict", "Predict the activity of 5-s segments with a saved model, or of a live "
+                                             "45-column stream (--stream)");
   cmd->add_option("--model", *model_path, "Model file from `isense har train`")->required();
-  cmd->add_option("--in", *in, "A segment file (125 rows x 45 columns) or a directory of them")->required();
-  on_run(cmd, ctx, [model_path, in, &ctx] {
+  cmd->add_option("--in", *in, "A segment file (125 rows x 45 columns) or a directory of them; with --stream a "
+                               "file of 25-Hz samples, or - for stdin (the default)");
+  cmd->add_flag("--stream", *stream, "Sliding 5-s window over a 45-column sample stream, one label per second");
+  cmd->add_flag("--follow", *follow, "With --stream and a file: keep reading as the file grows (tail -f)");
+  cmd->add_option("--idle-timeout", *idle, "With --follow: stop after this many seconds without new data "
+                                           "(0 = never)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  on_run(cmd, ctx, [model_path, in, stream, follow, idle, &ctx] {
+    if (*stream) {
+      const har::TrainedModel m = har::load_model(*model_path);
+      run_har_stream(m, in->empty() ? "-" : *in, *follow, *idle, ctx.json, std::cout);
+      return;
+    }
+    if (*follow) throw UsageError("--follow needs --stream");
+    if (in->empty()) throw UsageError("--in is required (or use --stream)");
     const har::TrainedModel m = har::load_model(*model_path);
     std::vector<har::Segment> segs;
     std::vector<std::string> sources;
@@ -249,7 +360,13 @@ void add_reproduce(CLI::App* har, Context& ctx) {
   auto out = std::make_shared<std::string>("docs/results/har.md");
   auto* cmd = har->add_subcommand("reproduce", "Regenerate the Chapter 4 reproduction report (Tables 4.2-4.15)");
   data->add(cmd);
-  cmd->add_option("--out", *out, "Markdown report")->capture_default_str();
+  auto* out_opt = cmd->add_option("--out", *out, "Markdown report (default docs/results/har-beyond.md with --beyond)")
+                      ->capture_default_str();
+  auto beyond = std::make_shared<bool>(false);
+  auto recipes = std::make_shared<std::vector<std::string>>();
+  cmd->add_flag("--beyond", *beyond, "The issue-8 report instead: every recipe in both subject-L1O tracks, costs, "
+                                     "leakage check");
+  cmd->add_option("--recipes", *recipes, "With --beyond: the recipes to run (default all)")->delimiter(',');
   cmd->add_option("--repeats", opt->repeats, "Repetitions of RRSS and P-fold")->capture_default_str();
   cmd->add_option("--expensive-repeats", opt->expensive_repeats,
                   "Repetitions for SVM, DTW2, ANN and strict mode (their cost dominates)")->capture_default_str();
@@ -261,8 +378,28 @@ void add_reproduce(CLI::App* har, Context& ctx) {
       ->capture_default_str();
   cmd->add_option("--only", opt->only, "Comma list of sections: table42,confusion,roc,timing,sensors,subjects,sffs,pca")
       ->delimiter(',');
-  on_run(cmd, ctx, [data, opt, out, &ctx] {
+  on_run(cmd, ctx, [data, opt, out, out_opt, beyond, recipes, &ctx] {
     const har::Dataset d = data->load();
+    if (*beyond) {
+      const std::string path = out_opt->count() ? *out : std::string("docs/results/har-beyond.md");
+      har::BeyondReportOptions b;
+      b.recipes = *recipes;
+      b.threads = ctx.threads;
+      b.seed = ctx.seed;
+      b.data_description = data->path.empty() ? "the embedded subset" : data->path;
+      b.figure_dir = fs::path(path).parent_path() / "har-beyond";
+      for (const auto& r : b.recipes) {
+        try {
+          (void)har::find_recipe(r);
+        } catch (const std::invalid_argument& e) {
+          throw UsageError(std::string("--recipes: ") + e.what());
+        }
+      }
+      core::write_file_atomic(path, har::beyond_report(d, b));
+      if (ctx.json) print_json({{"out", path}});
+      else std::cout << "wrote " << path << '\n';
+      return;
+    }
     har::ReproductionOptions o = *opt;
     o.seed = ctx.seed;
     o.threads = ctx.threads;

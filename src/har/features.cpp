@@ -193,6 +193,16 @@ void MinMaxScaler::fit(const Eigen::MatrixXd& X) {
   range = X.colwise().maxCoeff() - min;
 }
 
+void MinMaxScaler::fit_zscore(const Eigen::MatrixXd& X) {
+  if (X.rows() == 0 || X.cols() == 0) throw std::invalid_argument("MinMaxScaler::fit_zscore: empty matrix");
+  if (!X.allFinite()) throw std::invalid_argument("MinMaxScaler::fit_zscore: non-finite value in X");
+  min = X.colwise().mean();
+  range = ((X.rowwise() - min).array().square().colwise().sum() / static_cast<double>(X.rows())).sqrt();
+  // A spread at rounding level is a constant column: map it to 0 as fit() does.
+  for (Eigen::Index j = 0; j < range.size(); ++j)
+    if (range(j) <= 1e-12 * std::max(1.0, std::abs(min(j)))) range(j) = 0.0;
+}
+
 Eigen::MatrixXd MinMaxScaler::transform(const Eigen::MatrixXd& X) const {
   if (min.size() == 0) throw std::invalid_argument("MinMaxScaler::transform: fit() has not been called");
   if (X.cols() != min.size())

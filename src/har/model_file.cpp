@@ -5,6 +5,7 @@
 
 #include "isense/core/atomic_file.hpp"
 #include "isense/core/error.hpp"
+#include "isense/har/feature_sets.hpp"
 #include "isense/har/features.hpp"
 #include "model_io.hpp"
 
@@ -13,10 +14,14 @@ namespace {
 
 constexpr const char* kMagic = "isense-har-model";
 
+constexpr int kOptionValues = 25;
+
 Eigen::MatrixXd options_row(const ClassifierOptions& o) {
-  Eigen::MatrixXd m(1, 12);
+  Eigen::MatrixXd m(1, kOptionValues);
   m << o.knn_k, o.svm_gamma, o.svm_c, o.svm_one_vs_one ? 1 : 0, o.ann_hidden, o.ann_learning_rate, o.ann_init_max,
-      o.ann_target_error, o.ann_max_epochs, o.ann_unclassified, o.bdm_ridge, o.dtw_window;
+      o.ann_target_error, o.ann_max_epochs, o.ann_unclassified, o.bdm_ridge, o.dtw_window, o.xgb_rounds,
+      o.xgb_max_depth, o.xgb_eta, o.xgb_subsample, o.xgb_colsample, o.xgb_min_child_weight, o.xgb_lambda,
+      o.rf_trees, o.rf_max_features, o.rf_min_samples_leaf, o.lda_shrinkage, o.rqda_lambda, o.rqda_gamma;
   return m;
 }
 
@@ -34,20 +39,36 @@ ClassifierOptions options_from(const Eigen::MatrixXd& m) {
   o.ann_unclassified = m(0, 9);
   o.bdm_ridge = m(0, 10);
   o.dtw_window = static_cast<int>(m(0, 11));
+  o.xgb_rounds = static_cast<int>(m(0, 12));
+  o.xgb_max_depth = static_cast<int>(m(0, 13));
+  o.xgb_eta = m(0, 14);
+  o.xgb_subsample = m(0, 15);
+  o.xgb_colsample = m(0, 16);
+  o.xgb_min_child_weight = m(0, 17);
+  o.xgb_lambda = m(0, 18);
+  o.rf_trees = static_cast<int>(m(0, 19));
+  o.rf_max_features = static_cast<int>(m(0, 20));
+  o.rf_min_samples_leaf = static_cast<int>(m(0, 21));
+  o.lda_shrinkage = m(0, 22);
+  o.rqda_lambda = m(0, 23);
+  o.rqda_gamma = m(0, 24);
   return o;
 }
 
 }  // namespace
 
 TrainedModel train_model(const Dataset& data, const std::string& classifier_name,
-                         const PipelineOptions& pipeline, const ClassifierOptions& options) {
+                         const PipelineOptions& pipeline, const ClassifierOptions& options,
+                         const std::string& feature_set) {
+  check_feature_set(feature_set);
   if (data.size() < 2) throw std::invalid_argument("train: need at least 2 segments");
   TrainedModel model;
   model.classifier_name = classifier_name;
   model.classifier_options = options;
   model.classifier = make_classifier(classifier_name, options);
   for (const char* name : kActivityNames) model.class_names.emplace_back(name);
-  const Eigen::MatrixXd raw = extract_features(data, options.threads);
+  model.feature_set = feature_set;
+  const Eigen::MatrixXd raw = extract_feature_set(feature_set, data, options.threads);
   const Eigen::VectorXi y = Eigen::Map<const Eigen::VectorXi>(data.activity.data(), static_cast<Eigen::Index>(data.size()));
   model.pipeline = FeaturePipeline(pipeline);
   model.pipeline.fit(raw, y, kNumActivities, model.classifier.get());
@@ -89,8 +110,11 @@ TrainedModel load_model(const std::filesystem::path& path) {
     std::string key;
     std::size_t classes = 0;
     if (!(in >> key >> model.feature_set) || key != "feature-set") throw core::InputError(file, 2, "feature-set", "missing");
-    if (model.feature_set != kFeatureSet)
-      throw core::InputError(file, 2, "feature-set", "unknown feature set '" + model.feature_set + "'");
+    try {
+      check_feature_set(model.feature_set);
+    } catch (const std::invalid_argument& e) {
+      throw core::InputError(file, 2, "feature-set", e.what());
+    }
     if (!(in >> key >> model.classifier_name) || key != "classifier") throw core::InputError(file, 3, "classifier", "missing");
     if (!(in >> key >> classes) || key != "classes" || classes < 2 || classes > 1000)
       throw core::InputError(file, 4, "classes", "missing or invalid");
@@ -101,7 +125,7 @@ TrainedModel load_model(const std::filesystem::path& path) {
       model.class_names.push_back(name);
     }
     detail::ModelReader r(in, "classifier-options", 1);
-    model.classifier_options = options_from(r.matrix("values", 1, 12));
+    model.classifier_options = options_from(r.matrix("values", 1, kOptionValues));
     r.finish();
     model.classifier_options.Validate();
     model.classifier = make_classifier(model.classifier_name, model.classifier_options);
@@ -124,8 +148,9 @@ TrainedModel load_model(const std::filesystem::path& path) {
 
 std::vector<Prediction> predict_segments(const TrainedModel& model, const std::vector<Segment>& segments,
                                          const std::vector<std::string>& sources) {
-  Eigen::MatrixXd raw(static_cast<Eigen::Index>(segments.size()), kNumFeatures);
-  for (std::size_t i = 0; i < segments.size(); ++i) raw.row(static_cast<Eigen::Index>(i)) = extract_features(segments[i]).transpose();
+  Eigen::MatrixXd raw(static_cast<Eigen::Index>(segments.size()), feature_set_size(model.feature_set));
+  for (std::size_t i = 0; i < segments.size(); ++i)
+    raw.row(static_cast<Eigen::Index>(i)) = extract_feature_set(model.feature_set, segments[i]).transpose();
   const Eigen::MatrixXd x = model.pipeline.transform(raw);
   const Eigen::VectorXi labels = model.classifier->predict(x);
   const Eigen::MatrixXd scores = model.classifier->scores(x);

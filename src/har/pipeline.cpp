@@ -46,11 +46,20 @@ std::string ReduceSpec::str() const {
   return "?";
 }
 
+Scaling parse_scaling(const std::string& name) {
+  if (name == "minmax") return Scaling::MinMax;
+  if (name == "zscore") return Scaling::ZScore;
+  throw std::invalid_argument("unknown scaling '" + name + "' (minmax, zscore)");
+}
+
+std::string scaling_name(Scaling scaling) { return scaling == Scaling::MinMax ? "minmax" : "zscore"; }
+
 void FeaturePipeline::fit(const Eigen::MatrixXd& raw, const Eigen::VectorXi& labels, int num_classes,
                           const Classifier* prototype) {
   if (raw.rows() < 2 || raw.cols() < 1) throw std::invalid_argument("FeaturePipeline: need >= 2 rows");
   if (!raw.allFinite()) throw std::invalid_argument("FeaturePipeline: non-finite feature value");
-  input_scaler_.fit(raw);
+  if (options_.scaling == Scaling::ZScore) input_scaler_.fit_zscore(raw);
+  else input_scaler_.fit(raw);
   const Eigen::MatrixXd normalized = input_scaler_.transform(raw);
   selected_.clear();
   selection_accuracy_.clear();
@@ -101,11 +110,12 @@ Eigen::MatrixXd FeaturePipeline::transform(const Eigen::MatrixXd& raw) const {
 }
 
 namespace {
-constexpr int kPipelineVersion = 1;
+constexpr int kPipelineVersion = 2;  // 2: the scaling record
 }
 
 void FeaturePipeline::save(std::ostream& out) const {
   detail::ModelWriter w(out, "feature-pipeline", kPipelineVersion);
+  w.count("scaling", static_cast<long long>(options_.scaling));
   w.count("kind", static_cast<long long>(options_.reduce.kind));
   w.count("dim", options_.reduce.dim);
   w.count("rescale", options_.rescale_reduced ? 1 : 0);
@@ -127,6 +137,7 @@ void FeaturePipeline::save(std::ostream& out) const {
 
 void FeaturePipeline::load(std::istream& in) {
   detail::ModelReader r(in, "feature-pipeline", kPipelineVersion);
+  options_.scaling = static_cast<Scaling>(r.count("scaling", 0, 1));
   options_.reduce.kind = static_cast<ReduceSpec::Kind>(r.count("kind", 0, 3));
   options_.reduce.dim = static_cast<int>(r.count("dim", 0, 1 << 20));
   options_.rescale_reduced = r.count("rescale", 0, 1) == 1;

@@ -69,7 +69,7 @@ TEST(ClassifierOptions, DefaultsAreTheThesisValuesAndValid) {
 
 TEST(Factory, EveryNameConstructsItsClassifier) {
   const auto names = classifier_names();
-  EXPECT_EQ(names.size(), 8u);
+  EXPECT_EQ(names.size(), 12u);
   for (const auto& n : names) {
     const auto c = make_classifier(n);
     ASSERT_NE(c, nullptr) << n;

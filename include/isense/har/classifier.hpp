@@ -22,6 +22,20 @@ struct ClassifierOptions {
   double ann_unclassified = 0.25;   ///< the "unclassified" rule threshold (Sec. 4.4.2)
   double bdm_ridge = 1e-6;          ///< added to a singular covariance's diagonal (relative)
   int dtw_window = -1;              ///< Sakoe–Chiba band; -1 = unconstrained
+  // Beyond the thesis (issue 8); no thesis values exist, defaults are the libraries' usual.
+  int xgb_rounds = 300;             ///< boosting rounds (one tree per class per round)
+  int xgb_max_depth = 6;            ///< XGBoost default
+  double xgb_eta = 0.1;             ///< learning rate
+  double xgb_subsample = 0.8;       ///< row subsampling per tree
+  double xgb_colsample = 0.5;       ///< column subsampling per tree
+  double xgb_min_child_weight = 1;  ///< XGBoost default
+  double xgb_lambda = 1;            ///< L2 on leaf weights, XGBoost default
+  int rf_trees = 200;               ///< random forest size (Breiman 2001; sklearn default 100)
+  int rf_max_features = 0;          ///< features tried per split; 0 = round(sqrt(D))
+  int rf_min_samples_leaf = 1;      ///< fully grown trees, as Breiman
+  double lda_shrinkage = 1e-3;      ///< pooled covariance shrunk toward (tr Σ / D)·I
+  double rqda_lambda = 0.5;         ///< Friedman (1989) RDA: class vs pooled covariance mix
+  double rqda_gamma = 0.05;         ///< Friedman (1989) RDA: shrinkage toward (tr Σ / D)·I
   unsigned threads = 0;             ///< 0 = default_threads(); used by predict/scores
   unsigned long long seed = 1;      ///< for randomized training (ANN)
   void Validate() const;

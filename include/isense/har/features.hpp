@@ -25,9 +25,12 @@ Eigen::MatrixXd extract_features(const Dataset& data, unsigned threads = 0);
 
 /// Min–max normalization to [0, 1] per column (Sec. 4.3); constant columns map to 0.
 /// Values outside the fitted range (test data) fall outside [0,1]: no clipping.
+/// fit_zscore() reuses the same affine map x ↦ (x − min) / range with min = the column
+/// mean and range = its (population) standard deviation: per-column standardization.
 struct MinMaxScaler {
   Eigen::RowVectorXd min, range;
   void fit(const Eigen::MatrixXd& X);
+  void fit_zscore(const Eigen::MatrixXd& X);
   Eigen::MatrixXd transform(const Eigen::MatrixXd& X) const;
 };
 

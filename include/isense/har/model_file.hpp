@@ -12,7 +12,7 @@
 
 namespace isense::har {
 
-inline constexpr int kModelFormatVersion = 1;
+inline constexpr int kModelFormatVersion = 2;  ///< 2: feature sets, issue-8 options
 inline constexpr const char* kFeatureSet = "altun2011-1170";  ///< the Sec. 4.3 features
 
 struct TrainedModel {
@@ -26,7 +26,8 @@ struct TrainedModel {
 
 /// Fits the pipeline and the classifier on every segment of `data`.
 TrainedModel train_model(const Dataset& data, const std::string& classifier_name,
-                         const PipelineOptions& pipeline, const ClassifierOptions& options);
+                         const PipelineOptions& pipeline, const ClassifierOptions& options,
+                         const std::string& feature_set = kFeatureSet);
 
 /// Written atomically. Layout: "isense-har-model <version>", header records, pipeline,
 /// classifier, "end isense-har-model".

@@ -23,7 +23,14 @@ struct ReduceSpec {
   std::string str() const;
 };
 
+/// How raw features are scaled before the reduction: to [0,1] (Sec. 4.3) or to zero mean
+/// and unit variance (the issue-8 recipes: shrinkage LDA's target presumes equal scales).
+enum class Scaling { MinMax, ZScore };
+Scaling parse_scaling(const std::string& name);  ///< "minmax" | "zscore"
+std::string scaling_name(Scaling scaling);
+
 struct PipelineOptions {
+  Scaling scaling = Scaling::MinMax;  ///< Sec. 4.3
   ReduceSpec reduce;
   /// Min–max rescale the reduced features to [0,1] (fitted on the pipeline's training
   /// data). The thesis normalizes before PCA only; its SVM ζ = 4 presumes unit-range
