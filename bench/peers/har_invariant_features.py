@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """numpy/scipy reference of the "isense-invariant-v1" features (src/har/invariant_features.cpp).
 
-The lead's two scripts (notes/inv.py: 1,765 features; notes/inv2.py: 930 features on
-gravity-projected signals) as one function, invariant_features(R) with R of shape
+The two exploration scripts the set was designed with (part 1: 1,765 features; part 2:
+930 features on gravity-projected signals) as one function, invariant_features(R) with R of shape
 (N, 125, 45) -> (N, 2695). The computations are copied verbatim; only the file I/O is
 new. The C++ test compares against tests/har/data/invariant_reference.csv, written by
 
@@ -26,7 +26,7 @@ from scipy.stats import kurtosis, skew
 
 
 def _inv(R):
-    """notes/inv.py feats(R), verbatim (names dropped)."""
+    """Part 1 (features [0, 1765)), as designed (names dropped)."""
     N = R.shape[0]; F = []
     def add(v): F.append(v.reshape(N, -1))
     U = R.reshape(N, 125, 5, 3, 3)  # unit, sensor(acc,gyro,mag), axis
@@ -67,7 +67,7 @@ def _inv(R):
 
 
 def _inv2(R):
-    """notes/inv2.py, verbatim."""
+    """Part 2 (features [1765, 2695)), as designed."""
     N = R.shape[0]
     U = R.reshape(N, 125, 5, 3, 3); acc = U[:, :, :, 0, :]; gyr = U[:, :, :, 1, :]; mag = U[:, :, :, 2, :]
     g = acc.mean(1); g = g / np.linalg.norm(g, axis=-1, keepdims=True)  # N,5,3

@@ -131,6 +131,20 @@ std::string beyond_report(const Dataset& data, const BeyondReportOptions& o) {
   }
   md += "\nRecipes:\n\n";
   for (const auto& r : recipes) md += "- `" + r.name + "`: " + r.description + "\n";
+  md += fmt::format("\n## What earned its place\n\nAgainst {} (inductive {:.2f} %, calibrated {:.2f} %, {:.3f} ms per "
+                    "segment):\n\n",
+                    b.recipe, b.accuracy, cal[best].accuracy, b.predict_ms);
+  for (std::size_t i = 0; i < recipes.size(); ++i) {
+    if (i == best) continue;
+    const double d_ind = ind[i].accuracy - b.accuracy, d_cal = cal[i].accuracy - cal[best].accuracy;
+    const double cost = b.predict_ms > 0 ? ind[i].predict_ms / b.predict_ms : 0.0;
+    const bool better = d_ind > 0.0 || d_cal > 0.0;
+    md += fmt::format("- `{}`: {:+.2f} points inductive, {:+.2f} calibrated, {:.1f}× the prediction time, {:.1f}× the "
+                      "training time — {}.\n",
+                      recipes[i].name, d_ind, d_cal, cost,
+                      b.train_seconds > 0 ? ind[i].train_seconds / b.train_seconds : 0.0,
+                      better ? "better on a track, see the cost before choosing it" : "not kept as the default");
+  }
   md += "\n## Per-subject accuracy, inductive track (%)\n\n" + subject_header(ind[0]);
   for (const auto& r : ind) md += subject_row(r);
   md += "\n## Per-subject accuracy, calibrated track (%)\n\n" + subject_header(cal[0]);

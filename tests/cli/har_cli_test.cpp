@@ -10,7 +10,9 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -89,7 +91,7 @@ TEST_F(HarCli, BadInputsExitOneWithOneLine) {
   const fs::path truncated = dir_ / "truncated.model", future = dir_ / "future.model", short_seg = dir_ / "short.txt";
   std::ofstream(truncated) << text.substr(0, text.size() / 2);
   std::string v = text;
-  v.replace(v.find(" 1\n"), 3, " 7\n");
+  v.replace(v.find("isense-har-model 2\n"), 19, "isense-har-model 7\n");
   std::ofstream(future) << v;
   {
     std::ifstream seg(segment("a01", "s01.txt"));
@@ -114,6 +116,56 @@ TEST_F(HarCli, BadInputsExitOneWithOneLine) {
   EXPECT_EQ(run("har evaluate --classifier nosuch", dir_).code, 2);
   EXPECT_EQ(run("har evaluate --reduce pca:0", dir_).code, 2);
   EXPECT_EQ(run("har evaluate --subjects 9", dir_).code, 2);
+}
+
+// Issue 8: the subject-L1O tracks from the command line.
+TEST_F(HarCli, TrackEvaluateJsonHasAccuracyStdPerSubjectAndChosenShrinkage) {
+  const Outcome r = run("har evaluate --subjects 1,2,3,4 --cv l1o --track calibrated --recipe lda-thesis --json", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["track"], "calibrated");
+  EXPECT_EQ(j["per_subject"].size(), 4u);
+  EXPECT_GT(j["accuracy"].get<double>(), 50.0);
+  EXPECT_GE(j["std"].get<double>(), 0.0);
+  EXPECT_EQ(j["chosen_shrinkage"].size(), 4u);
+  EXPECT_GT(j["cost"]["predict_ms_per_segment"].get<double>(), 0.0);
+  EXPECT_EQ(run("har evaluate --track inductive --recipe best", dir_).code, 2);  // needs --cv l1o
+  EXPECT_EQ(run("har evaluate --cv l1o --recipe nosuch", dir_).code, 2);
+  EXPECT_EQ(run("har evaluate --cv l1o --track sideways", dir_).code, 2);
+  EXPECT_EQ(run("har evaluate --cv l1o --track inductive --features nosuch", dir_).code, 2);
+}
+
+// train --recipe, then the streaming mode over two of subject 8's segments back to back:
+// 250 samples give labels at 5, 6, ..., 10 s (one per second once the window is full).
+TEST_F(HarCli, RecipeModelStreamsOneLabelPerSecond) {
+  const fs::path model = dir_ / "recipe.model", stream = dir_ / "stream.csv";
+  Outcome r = run("har train --subjects 1,2,3,4,5,6,7 --recipe lda-thesis --out " + model.string() + " --json", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto t = nlohmann::json::parse(r.out);
+  EXPECT_EQ(t["recipe"], "lda-thesis");
+  EXPECT_EQ(t["classifier"], "lda");
+  EXPECT_TRUE(t.contains("lda_shrinkage"));
+  {
+    std::ofstream out(stream);
+    for (const char* seg : {"s01.txt", "s31.txt"}) {
+      std::ifstream in(segment("a09", seg));
+      ASSERT_TRUE(in) << seg;
+      out << in.rdbuf();
+    }
+  }
+  r = run("har predict --stream --model " + model.string() + " --json < " + stream.string(), dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::string line;
+  std::vector<double> times;
+  while (std::getline(lines, line)) times.push_back(nlohmann::json::parse(line)["time_s"].get<double>());
+  ASSERT_EQ(times.size(), 6u) << r.out;
+  for (std::size_t i = 0; i < times.size(); ++i) EXPECT_DOUBLE_EQ(times[i], 5.0 + static_cast<double>(i));
+  r = run("har predict --stream --model " + model.string() + " --in " + stream.string(), dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("10.00 s"), std::string::npos) << r.out;
+  EXPECT_EQ(run("har train --recipe lda+xgb-inv --out " + (dir_ / "e.model").string(), dir_).code, 2);
+  EXPECT_EQ(run("har predict --model " + model.string() + " --follow --in " + stream.string(), dir_).code, 2);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "har/lda_path.hpp"
 #include "isense/har/beyond.hpp"
+#include "isense/har/beyond_report.hpp"
 #include "isense/har/discriminant.hpp"
 #include "isense/har/features.hpp"
 #include "isense/har/model_file.hpp"
@@ -193,6 +194,30 @@ TEST_F(Tracks, BadInputIsRejected) {
   Recipe empty = r;
   empty.members.clear();
   EXPECT_THROW(evaluate_track(s_->data, s_->X, empty, Track::Inductive, quiet()), std::invalid_argument);
+}
+
+// The report on the embedded subset (8 subjects, 2 segments per activity and subject) with
+// one cheap recipe: both tracks, the cost table and a passing leakage check.
+TEST(BeyondReport, EmbeddedSubsetKnnHasEverySectionAndPassesTheLeakageCheck) {
+  const Dataset d = load_dataset(embedded_data_path());
+  BeyondReportOptions o;
+  o.recipes = {"knn-inv"};
+  o.progress = false;
+  o.data_description = "embedded subset";
+  const std::string md = beyond_report(d, o);
+  for (const char* section : {"## Protocol", "## Result against the target", "## Summary",
+                              "## Per-subject accuracy, inductive track", "## Per-subject accuracy, calibrated track",
+                              "## Cost", "## Confusion matrix of knn-inv", "## Leakage check"})
+    EXPECT_NE(md.find(section), std::string::npos) << section;
+  EXPECT_NE(md.find("predictions that differ from the unpermuted run: **0** of 304"), std::string::npos) << md;
+  EXPECT_NE(md.find("no test-subject label information leaks"), std::string::npos);
+  EXPECT_THROW(beyond_report(d, [] {
+                 BeyondReportOptions b;
+                 b.recipes = {"nosuch"};
+                 b.progress = false;
+                 return b;
+               }()),
+               std::invalid_argument);
 }
 
 TEST(Recipes, NamesAreUniqueAndFindable) {

@@ -38,7 +38,7 @@
 ///   2095: 540  gravity-frame lband, fband (9 x 30 each)                  } any rotation of
 ///   2635:  60  "xcorr.<s>.<t>" within each of the 6 five-unit blocks    } each unit: [1765,
 ///                (acc-vert, acc-horiz, ..., mag-vert), 10 pairs each    }  2695)
-/// [0, 1765) is notes/inv.py, [1765, 2695) notes/inv2.py.
+/// bench/peers/har_invariant_features.py is the numpy reference of both parts.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -49,7 +49,7 @@ namespace isense::har {
 
 inline constexpr const char* kInvariantFeatureSet = "isense-invariant-v1";
 inline constexpr int kNumInvariantFeatures = 2695;
-/// First feature of the gravity-frame block (notes/inv2.py): [offset, 2695) depends only
+/// First feature of the gravity-frame block: [offset, 2695) depends only
 /// on gravity projections and norms, so it is unchanged when any unit is rotated.
 inline constexpr int kInvariantGravityFrameOffset = 1765;
 
