@@ -157,11 +157,11 @@ void run_track(const EvalArgs& a, const Context& ctx) {
   }
   recipe.options.seed = ctx.seed;
   const har::Dataset d = a.data.load();
-  const Eigen::MatrixXd x = har::extract_feature_set(recipe.feature_set, d, ctx.threads);
+  std::map<std::string, Eigen::MatrixXd> features;
   har::TrackOptions opt;
   opt.threads = ctx.threads;
   opt.seed = ctx.seed;
-  const har::TrackResult r = har::evaluate_track(d, x, recipe, track, opt);
+  const har::TrackResult r = har::evaluate_recipe(d, features, recipe, track, opt);
   if (ctx.json) {
     print_json(to_json(r));
     return;
@@ -244,7 +244,7 @@ void add_train(CLI::App* har, Context& ctx) {
       } catch (const std::invalid_argument& e) {
         throw UsageError(std::string("--recipe: ") + e.what());
       }
-      if (recipe.members.size() != 1)
+      if (recipe.members.size() != 1 || !recipe.combine.empty())
         throw UsageError("--recipe " + recipe.name + " is an ensemble; a model file holds one classifier");
       recipe.options.seed = ctx.seed;
       const Eigen::MatrixXd x = har::extract_feature_set(recipe.feature_set, d, ctx.threads);

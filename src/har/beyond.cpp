@@ -25,6 +25,10 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+bool has_probabilities(const std::string& name) {
+  return name == "lda" || name == "rqda" || name == "xgb" || name == "rf" || name == "knn";
+}
+
 // Scores → class probabilities, so that ensemble members can be averaged.
 Eigen::MatrixXd probabilities(const std::string& name, Eigen::MatrixXd s) {
   if (name == "lda" || name == "rqda") {  // log-posteriors
@@ -183,16 +187,23 @@ std::vector<Recipe> beyond_recipes() {
   lda_thesis.description = "shrinkage LDA on the thesis's 1,170 features, shrinkage by nested L1O";
   out.push_back(lda_thesis);
   ClassifierOptions o;
-  out.push_back(single_recipe("rqda", kInvariantFeatureSet, o));
-  out.push_back(single_recipe("xgb", kInvariantFeatureSet, o));
+  out.push_back(single_recipe("rqda", kFeatureSet, o));  // 2,695-D would mean a 1-GB model
+  ClassifierOptions xo;
+  xo.xgb_rounds = 100;   // 300 rounds of 19 trees on 2,695 features take ~7 min per fit here
+  xo.xgb_max_depth = 4;
+  xo.xgb_eta = 0.3;
+  xo.xgb_colsample = 0.2;
+  Recipe xgb = single_recipe("xgb", kInvariantFeatureSet, xo);
+  xgb.description = "XGBoost on isense-invariant-v1, 100 rounds, depth 4, eta 0.3, column sample 0.2 (fixed)";
+  out.push_back(xgb);
   out.push_back(single_recipe("rf", kInvariantFeatureSet, o));
   out.push_back(single_recipe("rf", kFeatureSet, o));
   out.push_back(single_recipe("knn", kInvariantFeatureSet, o));
-  Recipe ens = single_recipe("lda", kInvariantFeatureSet, o);
-  ens.name = "lda+xgb-inv";
-  ens.members = {"lda", "xgb"};
-  ens.options.lda_shrinkage = 0.2;
-  ens.description = "mean probability of LDA (shrinkage 0.2) and XGBoost on isense-invariant-v1";
+  Recipe ens;
+  ens.name = "vote-inv";
+  ens.combine = {"lda-inv", "rf-inv", "xgb-inv"};
+  ens.description = "plurality vote of lda-inv, rf-inv and xgb-inv (each as itself on the same folds; ties by "
+                    "summed probability)";
   out.push_back(ens);
   return out;
 }
@@ -243,6 +254,9 @@ TrackResult evaluate_track(const Dataset& data, const Eigen::MatrixXd& features,
   res.per_subject.assign(G, 0.0);
   res.confusion = Eigen::MatrixXi::Zero(kNumActivities, kNumActivities);
   res.predictions = Eigen::VectorXi::Constant(n, -1);
+  bool have_probabilities = true;
+  for (const auto& m : recipe.members) have_probabilities = have_probabilities && has_probabilities(m);
+  if (have_probabilities) res.probabilities = Eigen::MatrixXd::Zero(n, kNumActivities);
   ClassifierOptions copt = recipe.options;
   copt.threads = options.threads;
 
@@ -299,6 +313,10 @@ TrackResult evaluate_track(const Dataset& data, const Eigen::MatrixXd& features,
       train_total += fit_s;
       scores = fitted->scores(Xte);
     }
+    if (have_probabilities) {
+      const Eigen::MatrixXd prob = recipe.members.size() == 1 ? probabilities(recipe.members[0], scores) : scores;
+      for (std::size_t r = 0; r < test.size(); ++r) res.probabilities.row(test[r]) = prob.row(static_cast<Eigen::Index>(r));
+    }
     const Eigen::VectorXi pred = arg_max(scores);
     int ok = 0;
     for (std::size_t r = 0; r < test.size(); ++r) {
@@ -351,6 +369,77 @@ TrackResult evaluate_track(const Dataset& data, const Eigen::MatrixXd& features,
   res.accuracy = mean;
   res.std = std::sqrt(var / static_cast<double>(G));
   return res;
+}
+
+TrackResult combine_tracks(const Recipe& recipe, const std::vector<const TrackResult*>& parts, const Dataset& data) {
+  if (parts.empty()) throw std::invalid_argument("combine_tracks: nothing to combine");
+  const auto n = static_cast<Eigen::Index>(data.size());
+  TrackResult res;
+  res.recipe = recipe.name;
+  res.track = parts[0]->track;
+  res.subjects = parts[0]->subjects;
+  // Plurality vote of the parts, ties broken by the summed probabilities: averaging the
+  // probabilities themselves lets shrinkage LDA's near one-hot posteriors (2,695-D
+  // Gaussians) decide every segment alone.
+  Eigen::MatrixXd p = Eigen::MatrixXd::Zero(n, kNumActivities);
+  for (const TrackResult* t : parts) {
+    if (t->probabilities.rows() != n || t->track != res.track || t->subjects != res.subjects)
+      throw std::invalid_argument("combine_tracks: " + t->recipe + " has no class probabilities for these folds");
+    for (Eigen::Index i = 0; i < n; ++i) {
+      Eigen::Index top = 0;
+      t->probabilities.row(i).maxCoeff(&top);
+      p(i, top) += 1.0;
+    }
+    p += 1e-3 * t->probabilities;
+    if (res.feature_set.find(t->feature_set) == std::string::npos)
+      res.feature_set += (res.feature_set.empty() ? "" : "+") + t->feature_set;
+    if (res.chosen.empty()) res.chosen = t->chosen;
+    res.train_seconds += t->train_seconds;
+    res.selection_seconds += t->selection_seconds;
+    res.predict_ms += t->predict_ms;
+    res.model_bytes += t->model_bytes;
+  }
+  const Eigen::VectorXd total = p.rowwise().sum();
+  res.probabilities = total.cwiseInverse().asDiagonal() * p;
+  res.predictions = arg_max(res.probabilities);
+  res.confusion = Eigen::MatrixXi::Zero(kNumActivities, kNumActivities);
+  const Groups groups = make_groups(data.subject);
+  res.per_subject.assign(groups.ids.size(), 0.0);
+  for (std::size_t k = 0; k < groups.ids.size(); ++k) {
+    int ok = 0;
+    for (auto r : groups.rows[k]) {
+      const int y = data.activity[static_cast<std::size_t>(r)];
+      ok += res.predictions(r) == y;
+      ++res.confusion(y, res.predictions(r));
+    }
+    res.per_subject[k] = 100.0 * ok / static_cast<double>(groups.rows[k].size());
+  }
+  const double mean =
+      std::accumulate(res.per_subject.begin(), res.per_subject.end(), 0.0) / static_cast<double>(res.per_subject.size());
+  double var = 0;
+  for (double a : res.per_subject) var += (a - mean) * (a - mean);
+  res.accuracy = mean;
+  res.std = std::sqrt(var / static_cast<double>(res.per_subject.size()));
+  return res;
+}
+
+TrackResult evaluate_recipe(const Dataset& data, std::map<std::string, Eigen::MatrixXd>& cache, const Recipe& recipe,
+                            Track track, const TrackOptions& options) {
+  if (!recipe.combine.empty()) {
+    std::vector<TrackResult> parts;
+    for (const auto& name : recipe.combine) {
+      Recipe part = find_recipe(name);
+      if (!part.combine.empty()) throw std::invalid_argument("recipe " + recipe.name + ": nested ensembles");
+      part.options.seed = recipe.options.seed;
+      parts.push_back(evaluate_recipe(data, cache, part, track, options));
+    }
+    std::vector<const TrackResult*> ptr;
+    for (const auto& p : parts) ptr.push_back(&p);
+    return combine_tracks(recipe, ptr, data);
+  }
+  auto it = cache.find(recipe.feature_set);
+  if (it == cache.end()) it = cache.emplace(recipe.feature_set, extract_feature_set(recipe.feature_set, data, options.threads)).first;
+  return evaluate_track(data, it->second, recipe, track, options);
 }
 
 ClassifierOptions select_options(const Dataset& data, const Eigen::MatrixXd& features, const Recipe& recipe,

@@ -49,29 +49,56 @@ std::string beyond_report(const Dataset& data, const BeyondReportOptions& o) {
   else
     for (const auto& n : o.recipes) recipes.push_back(find_recipe(n));
   std::map<std::string, Eigen::MatrixXd> features;
-  for (const auto& r : recipes)
-    if (!features.count(r.feature_set)) features[r.feature_set] = extract_feature_set(r.feature_set, data, o.threads);
   TrackOptions to;
   to.threads = o.threads;
   to.seed = o.seed;
   to.progress = o.progress;
+  // Results by recipe name and track, so that combined recipes reuse their parts' folds.
+  std::map<std::pair<std::string, Track>, TrackResult> done;
+  const auto run = [&](const Recipe& r, Track t, const TrackOptions& opt,
+                       std::map<std::pair<std::string, Track>, TrackResult>& memo) -> TrackResult {
+    const auto key = std::make_pair(r.name, t);
+    if (auto it = memo.find(key); it != memo.end()) return it->second;
+    TrackResult res;
+    if (r.combine.empty()) {
+      Recipe rr = r;
+      rr.options.seed = o.seed;
+      res = evaluate_recipe(data, features, rr, t, opt);
+    } else {
+      std::vector<TrackResult> parts;
+      for (const auto& name : r.combine) {
+        const auto pk = std::make_pair(name, t);
+        if (auto it = memo.find(pk); it != memo.end()) {
+          parts.push_back(it->second);
+          continue;
+        }
+        Recipe pr = find_recipe(name);
+        pr.options.seed = o.seed;
+        parts.push_back(evaluate_recipe(data, features, pr, t, opt));
+        memo[pk] = parts.back();
+      }
+      std::vector<const TrackResult*> ptr;
+      for (const auto& p : parts) ptr.push_back(&p);
+      res = combine_tracks(r, ptr, data);
+    }
+    memo[key] = res;
+    return res;
+  };
   std::vector<TrackResult> ind, cal;
   for (const auto& r : recipes) {
-    Recipe rr = r;
-    rr.options.seed = o.seed;
-    ind.push_back(evaluate_track(data, features[r.feature_set], rr, Track::Inductive, to));
-    cal.push_back(evaluate_track(data, features[r.feature_set], rr, Track::Calibrated, to));
+    ind.push_back(run(r, Track::Inductive, to, done));
+    cal.push_back(run(r, Track::Calibrated, to, done));
   }
-  // The leakage check on the best inductive recipe.
+  // The leakage check on the best inductive recipe (an ensemble reruns every part).
   std::size_t best = 0;
   for (std::size_t i = 1; i < ind.size(); ++i)
     if (ind[i].accuracy > ind[best].accuracy) best = i;
   TrackOptions shuffled = to;
   shuffled.shuffle_test_labels = true;
   shuffled.measure_cost = false;
-  Recipe br = recipes[best];
-  br.options.seed = o.seed;
-  const TrackResult leak = evaluate_track(data, features[br.feature_set], br, Track::Inductive, shuffled);
+  const Recipe& br = recipes[best];
+  std::map<std::pair<std::string, Track>, TrackResult> leak_memo;
+  const TrackResult leak = run(br, Track::Inductive, shuffled, leak_memo);
   int changed = 0;
   for (Eigen::Index i = 0; i < leak.predictions.size(); ++i) changed += leak.predictions(i) != ind[best].predictions(i);
 
@@ -126,11 +153,12 @@ std::string beyond_report(const Dataset& data, const BeyondReportOptions& o) {
       for (double c : ind[i].chosen) chosen += fmt::format("{}{:g}", chosen.empty() ? "" : ", ", c);
     }
     md += fmt::format("| {} | {} | {:.2f} ± {:.2f} | {:.1f} | {:.2f} ± {:.2f} | {:.1f} | {} |\n", recipes[i].name,
-                      recipes[i].feature_set, ind[i].accuracy, ind[i].std, min_of(ind[i].per_subject), cal[i].accuracy,
+                      ind[i].feature_set, ind[i].accuracy, ind[i].std, min_of(ind[i].per_subject), cal[i].accuracy,
                       cal[i].std, min_of(cal[i].per_subject), chosen);
   }
   md += "\nRecipes:\n\n";
   for (const auto& r : recipes) md += "- `" + r.name + "`: " + r.description + "\n";
+  md += "\nAn ensemble's cost is the sum of its parts' costs.\n";
   md += fmt::format("\n## What earned its place\n\nAgainst {} (inductive {:.2f} %, calibrated {:.2f} %, {:.3f} ms per "
                     "segment):\n\n",
                     b.recipe, b.accuracy, cal[best].accuracy, b.predict_ms);

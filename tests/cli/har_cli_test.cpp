@@ -164,7 +164,7 @@ TEST_F(HarCli, RecipeModelStreamsOneLabelPerSecond) {
   r = run("har predict --stream --model " + model.string() + " --in " + stream.string(), dir_);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("10.00 s"), std::string::npos) << r.out;
-  EXPECT_EQ(run("har train --recipe lda+xgb-inv --out " + (dir_ / "e.model").string(), dir_).code, 2);
+  EXPECT_EQ(run("har train --recipe vote-inv --out " + (dir_ / "e.model").string(), dir_).code, 2);
   EXPECT_EQ(run("har predict --model " + model.string() + " --follow --in " + stream.string(), dir_).code, 2);
 }
 

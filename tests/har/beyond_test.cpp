@@ -179,6 +179,48 @@ TEST_F(Tracks, EnsembleAveragesProbabilities) {
   EXPECT_THROW(evaluate_track(s_->data, s_->X, r, Track::Calibrated, quiet()), std::invalid_argument);
 }
 
+// Hand-made parts on 3 segments of 3 subjects: the vote takes the majority, and a
+// three-way split goes to the larger summed probability.
+TEST(CombineTracks, PluralityVoteWithProbabilityTieBreak) {
+  Dataset d;
+  d.activity = {0, 1, 2};
+  d.subject = {0, 1, 2};
+  d.segment = {0, 0, 0};
+  d.signals.resize(3);
+  d.source.resize(3);
+  const auto part = [](std::vector<std::vector<double>> rows) {
+    TrackResult t;
+    t.recipe = "part";
+    t.track = "inductive";
+    t.subjects = {0, 1, 2};
+    t.probabilities = Eigen::MatrixXd::Zero(3, kNumActivities);
+    for (int i = 0; i < 3; ++i)
+      for (std::size_t c = 0; c < rows[static_cast<std::size_t>(i)].size(); ++c)
+        t.probabilities(i, static_cast<Eigen::Index>(c)) = rows[static_cast<std::size_t>(i)][c];
+    t.train_seconds = 1;
+    t.model_bytes = 10;
+    return t;
+  };
+  // Row 0: votes 0, 0, 1 → 0. Row 1: votes 0, 1, 2, probabilities favour 1. Row 2: 2, 2, 0 → 2.
+  const TrackResult a = part({{0.9, 0.1}, {0.5, 0.4, 0.1}, {0.1, 0, 0.9}});
+  const TrackResult b = part({{0.6, 0.4}, {0.1, 0.8, 0.1}, {0, 0.2, 0.8}});
+  const TrackResult c = part({{0.4, 0.6}, {0.0, 0.45, 0.55}, {0.7, 0, 0.3}});
+  Recipe r;
+  r.name = "vote";
+  const TrackResult v = combine_tracks(r, {&a, &b, &c}, d);
+  EXPECT_EQ(v.predictions, (Eigen::VectorXi(3) << 0, 1, 2).finished());
+  EXPECT_EQ(v.per_subject, (std::vector<double>{100, 100, 100}));
+  EXPECT_EQ(v.train_seconds, 3.0);
+  EXPECT_EQ(v.model_bytes, 30u);
+  EXPECT_NEAR(v.probabilities.row(0).sum(), 1.0, 1e-12);
+  TrackResult other = c;
+  other.track = "calibrated";
+  EXPECT_THROW(combine_tracks(r, {&a, &other}, d), std::invalid_argument);
+  TrackResult none = c;
+  none.probabilities.resize(0, 0);
+  EXPECT_THROW(combine_tracks(r, {&a, &none}, d), std::invalid_argument);
+}
+
 TEST_F(Tracks, SelectOptionsUsesTheGrid) {
   double chosen = -1;
   const ClassifierOptions o = select_options(s_->data, s_->X, thesis_lda({0.2, 0.7}), 1, &chosen);
@@ -225,7 +267,8 @@ TEST(Recipes, NamesAreUniqueAndFindable) {
   for (const auto& r : beyond_recipes()) {
     EXPECT_TRUE(names.insert(r.name).second) << r.name;
     EXPECT_EQ(find_recipe(r.name).name, r.name);
-    EXPECT_FALSE(r.members.empty());
+    EXPECT_NE(r.members.empty(), r.combine.empty()) << r.name;  // a classifier or parts, not both
+    for (const auto& part : r.combine) EXPECT_TRUE(find_recipe(part).combine.empty()) << part;
   }
   EXPECT_EQ(find_recipe("best").name, best_recipe().name);
   EXPECT_EQ(beyond_recipes().front().name, best_recipe().name);

@@ -4,6 +4,7 @@
 /// cross-validation of hyper-parameters over the training subjects only, and the cost
 /// of each method (training time, prediction time per segment, model size).
 #include <Eigen/Core>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,9 @@ struct Recipe {
   std::vector<std::string> members;     ///< classifier names; more than one = ensemble
   ClassifierOptions options;
   std::vector<double> shrinkage_grid;   ///< lda only: nested-CV candidates; empty = fixed
+  /// Non-empty: an ensemble of other recipes (by name), each run as itself on the same
+  /// folds, combined by plurality vote; feature_set and members are then unused.
+  std::vector<std::string> combine;
   std::string description;
 };
 
@@ -60,6 +64,9 @@ struct TrackResult {
   std::vector<double> chosen;        ///< per fold: the nested-CV shrinkage (empty if fixed)
   Eigen::MatrixXi confusion;         ///< [true][predicted], all folds
   Eigen::VectorXi predictions;       ///< per segment
+  /// Per segment, the class probabilities its fold's model gave it (N × 19); empty when
+  /// the classifier has none (svm, bdm, ...).
+  Eigen::MatrixXd probabilities;
   double train_seconds = 0;          ///< mean final fit on the training subjects
   double selection_seconds = 0;      ///< mean nested-CV time per fold (0 if fixed)
   double predict_ms = 0;             ///< per segment on one core: features + scaling + model
@@ -74,6 +81,17 @@ Eigen::MatrixXd standardize_per_subject(const Eigen::MatrixXd& features, const s
 /// of `data` (extract_feature_set), rows in data order.
 TrackResult evaluate_track(const Dataset& data, const Eigen::MatrixXd& features, const Recipe& recipe, Track track,
                            const TrackOptions& options = {});
+
+/// A plurality vote of the parts (same data, same track; ties broken by their summed
+/// probabilities): the result of the recipe whose `combine` lists them. `probabilities`
+/// becomes the normalised vote. Costs add up; accuracy, confusion and per-subject figures
+/// are recomputed from the averaged probabilities.
+TrackResult combine_tracks(const Recipe& recipe, const std::vector<const TrackResult*>& parts, const Dataset& data);
+
+/// Any recipe, combined ones included; features of each set are extracted once and kept
+/// in `cache` (keyed by feature-set name).
+TrackResult evaluate_recipe(const Dataset& data, std::map<std::string, Eigen::MatrixXd>& cache, const Recipe& recipe,
+                            Track track, const TrackOptions& options = {});
 
 /// For `har train --recipe`: the recipe's hyper-parameters chosen by L1O over all subjects
 /// of the training data (the same nested rule, one level up). Returns the options to train with.
