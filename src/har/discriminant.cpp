@@ -15,6 +15,7 @@
 
 #include "har/class_means.hpp"
 #include "har/learn_common.hpp"
+#include "har/gaussian_classes_io.hpp"
 #include "har/model_io.hpp"
 #include "isense/core/parallel.hpp"
 
@@ -336,51 +337,15 @@ Eigen::MatrixXd Rqda::scores(const Eigen::MatrixXd& X) const {
 }
 
 void Rqda::save(std::ostream& out) const {
-  const Eigen::Index d = num_features();
-  Eigen::MatrixXd packed = Eigen::MatrixXd::Zero(d * (d + 1) / 2, num_classes());
-  for (int c = 0; c < num_classes(); ++c) {
-    if (counts_[c] == 0) continue;
-    Eigen::Index k = 0;
-    for (Eigen::Index i = 0; i < d; ++i)
-      for (Eigen::Index j = 0; j <= i; ++j) packed(k++, c) = cholesky(c)(i, j);
-  }
-  detail::ModelWriter w(out, "rqda", kModelVersion);
-  w.count("classes", num_classes());
-  w.count("features", d);
-  w.ints("counts", counts_);
-  w.matrix("means", means_);
-  w.matrix("ridges", ridges_);
-  w.matrix("cholesky_lower", packed);
-  w.finish();
+  detail::save_gaussian_classes(out, "rqda", kModelVersion, counts_, means_, ridges_, chol_);
 }
 
 void Rqda::load(std::istream& in) {
-  detail::ModelReader r(in, "rqda", kModelVersion);
-  const auto c = r.count("classes", 1, std::numeric_limits<int>::max());
-  const auto d = r.count("features", 1, 1 << 16);  // packed factors are D²/2 per class
-  Eigen::VectorXi counts = r.ints("counts", c, 0, std::numeric_limits<int>::max());
-  Eigen::MatrixXd means = r.matrix("means", c, d);
-  const Eigen::MatrixXd ridges = r.matrix("ridges", c, 1);
-  const Eigen::MatrixXd packed = r.matrix("cholesky_lower", d * (d + 1) / 2, c);
-  r.finish();
-  if ((counts.array() == 0).all()) r.fail("no class has training samples");
-  if (!means.allFinite() || !ridges.allFinite() || !packed.allFinite())
-    r.fail("non-finite parameter");
-  if ((ridges.array() < 0.0).any()) r.fail("negative ridge");
-  std::vector<Eigen::MatrixXd> chol(static_cast<std::size_t>(c));
-  for (Eigen::Index k = 0; k < c; ++k) {
-    if (counts[k] == 0) continue;
-    Eigen::MatrixXd L = Eigen::MatrixXd::Zero(d, d);
-    Eigen::Index p = 0;
-    for (Eigen::Index i = 0; i < d; ++i)
-      for (Eigen::Index j = 0; j <= i; ++j) L(i, j) = packed(p++, k);
-    if (!(L.diagonal().array() > 0.0).all()) r.fail("Cholesky factor with a pivot ≤ 0");
-    chol[static_cast<std::size_t>(k)] = std::move(L);
-  }
-  means_ = std::move(means);
-  counts_ = std::move(counts);
-  ridges_ = ridges.col(0);
-  chol_ = std::move(chol);
+  detail::GaussianClasses g = detail::load_gaussian_classes(in, "rqda", kModelVersion);
+  means_ = std::move(g.means);
+  counts_ = std::move(g.counts);
+  ridges_ = std::move(g.ridges);
+  chol_ = std::move(g.chol);
   finish_model();
 }
 

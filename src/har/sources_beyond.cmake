@@ -4,6 +4,7 @@ target_sources(isense PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/xgboost.cpp
   ${CMAKE_CURRENT_LIST_DIR}/random_forest.cpp
   ${CMAKE_CURRENT_LIST_DIR}/discriminant.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/gaussian_classes_io.cpp
   ${CMAKE_CURRENT_LIST_DIR}/invariant_features.cpp
   ${CMAKE_CURRENT_LIST_DIR}/feature_sets.cpp
   ${CMAKE_CURRENT_LIST_DIR}/lda_path.cpp
