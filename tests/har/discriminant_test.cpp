@@ -13,6 +13,7 @@
 #include "isense/core/error.hpp"
 #include "isense/har/discriminant.hpp"
 #include "models_synthetic.hpp"
+#include "models_test_util.hpp"
 
 namespace isense::har {
 namespace {
@@ -20,24 +21,8 @@ namespace {
 constexpr double kLowest = std::numeric_limits<double>::lowest();
 constexpr double kTight = 1e-12;  // exact arithmetic up to a few roundings
 
-Eigen::MatrixXd rows(std::initializer_list<std::initializer_list<double>> r) {
-  Eigen::MatrixXd m(static_cast<Eigen::Index>(r.size()),
-                    static_cast<Eigen::Index>(r.begin()->size()));
-  Eigen::Index i = 0;
-  for (const auto& row : r) {
-    Eigen::Index j = 0;
-    for (double v : row) m(i, j++) = v;
-    ++i;
-  }
-  return m;
-}
-
-Eigen::VectorXi labels(std::initializer_list<int> l) {
-  Eigen::VectorXi v(static_cast<Eigen::Index>(l.size()));
-  Eigen::Index i = 0;
-  for (int x : l) v[i++] = x;
-  return v;
-}
+using testing::labels;
+using testing::rows;
 
 std::string saved(const Classifier& c) {
   std::ostringstream out;

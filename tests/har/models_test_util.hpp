@@ -1,14 +1,34 @@
 #pragma once
 /// Naive references for the fast classifiers: the O(n²) DTW recursion, brute-force k-NN
-/// and 1-NN-DTW.
+/// and 1-NN-DTW; small literal matrices and label vectors.
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <utility>
 #include <vector>
 
 namespace isense::har::testing {
+
+/// A matrix written row by row: rows({{1, 2}, {3, 4}}).
+inline Eigen::MatrixXd rows(std::initializer_list<std::initializer_list<double>> r) {
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(r.size()), static_cast<Eigen::Index>(r.begin()->size()));
+  Eigen::Index i = 0;
+  for (const auto& row : r) {
+    Eigen::Index j = 0;
+    for (double v : row) m(i, j++) = v;
+    ++i;
+  }
+  return m;
+}
+
+inline Eigen::VectorXi labels(std::initializer_list<int> l) {
+  Eigen::VectorXi v(static_cast<Eigen::Index>(l.size()));
+  Eigen::Index i = 0;
+  for (int x : l) v[i++] = x;
+  return v;
+}
 
 /// D(i,j) = |a_i − b_j| + min(D(i−1,j−1), D(i−1,j), D(i,j−1)), +∞ outside |i−j| ≤ w.
 inline double naive_dtw(const std::vector<double>& a, const std::vector<double>& b, int w) {
