@@ -302,9 +302,9 @@ TEST_F(ModelFileTest, RejectsOtherVersionsForeignAndTruncatedFiles) {
       EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
     }
   };
-  std::string v2 = text;
-  v2.replace(v2.find(" 1\n"), 3, " 2\n");
-  expect_error(v2, "format version");
+  std::string other = text;
+  other.replace(other.find("isense-har-model 2\n"), 19, "isense-har-model 1\n");  // an older format
+  expect_error(other, "format version");
   expect_error("hello world\n", "not an isense activity model");
   expect_error(text.substr(0, text.size() / 3), "");
   expect_error(text.substr(0, text.size() - 10), "");
