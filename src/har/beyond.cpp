@@ -254,6 +254,7 @@ TrackResult evaluate_track(const Dataset& data, const Eigen::MatrixXd& features,
   res.per_subject.assign(G, 0.0);
   res.confusion = Eigen::MatrixXi::Zero(kNumActivities, kNumActivities);
   res.predictions = Eigen::VectorXi::Constant(n, -1);
+  res.labels = y_true;
   bool have_probabilities = true;
   for (const auto& m : recipe.members) have_probabilities = have_probabilities && has_probabilities(m);
   if (have_probabilities) res.probabilities = Eigen::MatrixXd::Zero(n, kNumActivities);
@@ -322,6 +323,7 @@ TrackResult evaluate_track(const Dataset& data, const Eigen::MatrixXd& features,
     for (std::size_t r = 0; r < test.size(); ++r) {
       const int p = pred(static_cast<Eigen::Index>(r));
       res.predictions(test[r]) = p;
+      res.labels(test[r]) = y(test[r]);
       ok += p == y(test[r]);
       ++res.confusion(y(test[r]), p);
     }
@@ -385,6 +387,9 @@ TrackResult combine_tracks(const Recipe& recipe, const std::vector<const TrackRe
   for (const TrackResult* t : parts) {
     if (t->probabilities.rows() != n || t->track != res.track || t->subjects != res.subjects)
       throw std::invalid_argument("combine_tracks: " + t->recipe + " has no class probabilities for these folds");
+    if (t->labels.size() != n || t->labels != parts[0]->labels)
+      throw std::invalid_argument("combine_tracks: " + t->recipe + " was scored against other labels than " +
+                                  parts[0]->recipe + " (a shuffled run mixed with an unshuffled one?)");
     for (Eigen::Index i = 0; i < n; ++i) {
       Eigen::Index top = 0;
       t->probabilities.row(i).maxCoeff(&top);
@@ -402,13 +407,14 @@ TrackResult combine_tracks(const Recipe& recipe, const std::vector<const TrackRe
   const Eigen::VectorXd total = p.rowwise().sum();
   res.probabilities = total.cwiseInverse().asDiagonal() * p;
   res.predictions = arg_max(res.probabilities);
+  res.labels = parts[0]->labels;
   res.confusion = Eigen::MatrixXi::Zero(kNumActivities, kNumActivities);
   const Groups groups = make_groups(data.subject);
   res.per_subject.assign(groups.ids.size(), 0.0);
   for (std::size_t k = 0; k < groups.ids.size(); ++k) {
     int ok = 0;
     for (auto r : groups.rows[k]) {
-      const int y = data.activity[static_cast<std::size_t>(r)];
+      const int y = res.labels(r);
       ok += res.predictions(r) == y;
       ++res.confusion(y, res.predictions(r));
     }

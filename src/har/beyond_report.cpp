@@ -159,19 +159,39 @@ std::string beyond_report(const Dataset& data, const BeyondReportOptions& o) {
   md += "\nRecipes:\n\n";
   for (const auto& r : recipes) md += "- `" + r.name + "`: " + r.description + "\n";
   md += "\nAn ensemble's cost is the sum of its parts' costs.\n";
-  md += fmt::format("\n## What earned its place\n\nAgainst {} (inductive {:.2f} %, calibrated {:.2f} %, {:.3f} ms per "
-                    "segment):\n\n",
-                    b.recipe, b.accuracy, cal[best].accuracy, b.predict_ms);
+  // The default model is best_recipe(), chosen for accuracy at a wearable's cost; the
+  // verdicts compare every recipe with both it and the most accurate one.
+  const std::string default_name = best_recipe().name;
+  std::size_t def = recipes.size();
+  for (std::size_t i = 0; i < recipes.size(); ++i)
+    if (recipes[i].name == default_name) def = i;
+  const auto ratio = [](double a, double base) { return base > 0 ? fmt::format("{:.2g}×", a / base) : std::string("–"); };
+  md += fmt::format("\n## What earned its place\n\nAgainst the most accurate inductive recipe, {} (inductive {:.2f} %, "
+                    "calibrated {:.2f} %, {:.3f} ms per segment, {:.1f} s training):\n\n",
+                    b.recipe, b.accuracy, cal[best].accuracy, b.predict_ms, b.train_seconds);
+  if (def == best)
+    md += fmt::format("- `{}` is **the default model** (`har train --recipe best`), {:.3f} ms per segment (target < 1 ms: "
+                      "{}).\n",
+                      b.recipe, b.predict_ms, b.predict_ms < 1.0 ? "met" : "**not met**");
   for (std::size_t i = 0; i < recipes.size(); ++i) {
     if (i == best) continue;
     const double d_ind = ind[i].accuracy - b.accuracy, d_cal = cal[i].accuracy - cal[best].accuracy;
-    const double cost = b.predict_ms > 0 ? ind[i].predict_ms / b.predict_ms : 0.0;
-    const bool better = d_ind > 0.0 || d_cal > 0.0;
-    md += fmt::format("- `{}`: {:+.2f} points inductive, {:+.2f} calibrated, {:.1f}× the prediction time, {:.1f}× the "
-                      "training time — {}.\n",
-                      recipes[i].name, d_ind, d_cal, cost,
-                      b.train_seconds > 0 ? ind[i].train_seconds / b.train_seconds : 0.0,
-                      better ? "better on a track, see the cost before choosing it" : "not kept as the default");
+    std::string verdict;
+    if (i == def)
+      verdict = fmt::format("**the default model** (`har train --recipe best`), {:.3f} ms per segment (target < 1 ms: {})",
+                            ind[i].predict_ms, ind[i].predict_ms < 1.0 ? "met" : "**not met**");
+    else if (std::find(recipes[best].combine.begin(), recipes[best].combine.end(), recipes[i].name) !=
+             recipes[best].combine.end())
+      verdict = "kept as a part of " + b.recipe;
+    else if (def < recipes.size() && ind[i].accuracy < ind[def].accuracy && cal[i].accuracy < cal[def].accuracy)
+      verdict = "not kept: less accurate than " + default_name + " on both tracks";
+    else
+      verdict = "better than " + default_name + " on a track; see the cost before choosing it";
+    md += fmt::format("- `{}`: {:+.2f} points inductive, {:+.2f} calibrated, {} the prediction time, {} the "
+                      "training time, {} the model size — {}.\n",
+                      recipes[i].name, d_ind, d_cal, ratio(ind[i].predict_ms, b.predict_ms),
+                      ratio(ind[i].train_seconds, b.train_seconds),
+                      ratio(static_cast<double>(ind[i].model_bytes), static_cast<double>(b.model_bytes)), verdict);
   }
   md += "\n## Per-subject accuracy, inductive track (%)\n\n" + subject_header(ind[0]);
   for (const auto& r : ind) md += subject_row(r);
@@ -228,10 +248,10 @@ std::string beyond_report(const Dataset& data, const BeyondReportOptions& o) {
       "reached training, normalization or selection, the predictions would move toward the permuted labels.\n\n"
       "- accuracy against the permuted labels: **{:.2f} %** (chance {:.2f} %), per subject {:.1f}–{:.1f} %;\n"
       "- predictions that differ from the unpermuted run: **{}** of {}.\n\n"
-      "The accuracy is at chance and the predictions are {}: {}.\n",
+      "The accuracy against the permuted labels is {} and the predictions are {}: {}.\n",
       br.name, leak.accuracy, chance, min_of(leak.per_subject),
       *std::max_element(leak.per_subject.begin(), leak.per_subject.end()), changed, leak.predictions.size(),
-      changed == 0 ? "identical" : "not identical",
+      leak.accuracy < 2 * chance ? "at chance" : "**above chance**", changed == 0 ? "identical" : "**not identical**",
       changed == 0 && leak.accuracy < 2 * chance ? "no test-subject label information leaks into the inductive track"
                                                  : "**the check fails**");
   return md;

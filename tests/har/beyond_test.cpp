@@ -197,6 +197,7 @@ TEST(CombineTracks, PluralityVoteWithProbabilityTieBreak) {
     for (int i = 0; i < 3; ++i)
       for (std::size_t c = 0; c < rows[static_cast<std::size_t>(i)].size(); ++c)
         t.probabilities(i, static_cast<Eigen::Index>(c)) = rows[static_cast<std::size_t>(i)][c];
+    t.labels = (Eigen::VectorXi(3) << 0, 1, 2).finished();
     t.train_seconds = 1;
     t.model_bytes = 10;
     return t;
@@ -219,6 +220,36 @@ TEST(CombineTracks, PluralityVoteWithProbabilityTieBreak) {
   TrackResult none = c;
   none.probabilities.resize(0, 0);
   EXPECT_THROW(combine_tracks(r, {&a, &none}, d), std::invalid_argument);
+  TrackResult relabelled = c;
+  relabelled.labels(0) = 1;
+  EXPECT_THROW(combine_tracks(r, {&a, &relabelled}, d), std::invalid_argument);
+}
+
+// The leakage check of an ensemble: its parts are rerun with the held-out labels permuted,
+// and the vote must be scored against those permuted labels, not the true ones.
+TEST_F(Tracks, ShuffledEnsembleIsScoredAgainstThePermutedLabels) {
+  const Recipe lda = thesis_lda({0.1, 0.6});
+  const Recipe knn = single_recipe("knn", kFeatureSet, {});
+  TrackOptions o = quiet();
+  const TrackResult a = evaluate_track(s_->data, s_->X, lda, Track::Inductive, o);
+  const TrackResult b = evaluate_track(s_->data, s_->X, knn, Track::Inductive, o);
+  o.shuffle_test_labels = true;
+  const TrackResult as = evaluate_track(s_->data, s_->X, lda, Track::Inductive, o);
+  const TrackResult bs = evaluate_track(s_->data, s_->X, knn, Track::Inductive, o);
+  const Eigen::VectorXi truth =
+      Eigen::Map<const Eigen::VectorXi>(s_->data.activity.data(), static_cast<Eigen::Index>(s_->data.size()));
+  EXPECT_EQ(a.labels, truth);
+  EXPECT_EQ(as.labels, bs.labels);  // same seed, same permutation in every part
+  EXPECT_GT((as.labels.array() != truth.array()).count(), truth.size() / 2);
+  Recipe r;
+  r.name = "vote";
+  const TrackResult v = combine_tracks(r, {&a, &b}, s_->data);
+  const TrackResult vs = combine_tracks(r, {&as, &bs}, s_->data);
+  EXPECT_EQ(vs.predictions, v.predictions);
+  EXPECT_GT(v.accuracy, 30.0);
+  EXPECT_LT(vs.accuracy, 15.0);
+  EXPECT_EQ(vs.confusion.sum(), static_cast<int>(s_->data.size()));
+  EXPECT_THROW(combine_tracks(r, {&a, &bs}, s_->data), std::invalid_argument);
 }
 
 TEST_F(Tracks, SelectOptionsUsesTheGrid) {

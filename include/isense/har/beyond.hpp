@@ -64,6 +64,9 @@ struct TrackResult {
   std::vector<double> chosen;        ///< per fold: the nested-CV shrinkage (empty if fixed)
   Eigen::MatrixXi confusion;         ///< [true][predicted], all folds
   Eigen::VectorXi predictions;       ///< per segment
+  /// Per segment, the label its prediction was scored against: the true activity, or the
+  /// permuted one in a shuffle_test_labels run (what combine_tracks must score against too).
+  Eigen::VectorXi labels;
   /// Per segment, the class probabilities its fold's model gave it (N × 19); empty when
   /// the classifier has none (svm, bdm, ...).
   Eigen::MatrixXd probabilities;
@@ -85,7 +88,7 @@ TrackResult evaluate_track(const Dataset& data, const Eigen::MatrixXd& features,
 /// A plurality vote of the parts (same data, same track; ties broken by their summed
 /// probabilities): the result of the recipe whose `combine` lists them. `probabilities`
 /// becomes the normalised vote. Costs add up; accuracy, confusion and per-subject figures
-/// are recomputed from the averaged probabilities.
+/// are recomputed from the vote against the parts' `labels`, which must agree.
 TrackResult combine_tracks(const Recipe& recipe, const std::vector<const TrackResult*>& parts, const Dataset& data);
 
 /// Any recipe, combined ones included; features of each set are extracted once and kept
