@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "har/feature_matrix.hpp"
 #include "har/spectrum.hpp"
 #include "isense/core/error.hpp"
-#include "isense/core/parallel.hpp"
 
 namespace isense::har {
 namespace {
@@ -163,27 +163,11 @@ Eigen::VectorXd extract_features(const Segment& segment) {
 }
 
 Eigen::MatrixXd extract_features(const Dataset& data, unsigned threads) {
-  const std::size_t n = data.size();
-  Eigen::MatrixXd X(static_cast<Eigen::Index>(n), kNumFeatures);
-  // Blocks of consecutive segments per task, transposed into the column-major result
-  // column by column: 16 contiguous values per column instead of 1,170 scattered
-  // writes (one page each) per segment.
-  constexpr std::size_t kBlock = 16;
-  core::parallel_for((n + kBlock - 1) / kBlock, [&](std::size_t b) {
-    thread_local std::vector<double> buffer(kBlock * kNumFeatures);
-    const std::size_t first = b * kBlock, count = std::min(n, first + kBlock) - first;
-    for (std::size_t k = 0; k < count; ++k) {
-      const std::size_t i = first + k;
-      auto where = [&] { return i < data.source.size() ? data.source[i] : "segment " + std::to_string(i); };
-      check_shape(data.signals[i], data.signals[i].rows() == kN && data.signals[i].cols() == kC ? "" : where());
-      if (!extract_into(data.signals[i], buffer.data() + k * kNumFeatures)) check_finite(data.signals[i], where());
-    }
-    for (int j = 0; j < kNumFeatures; ++j) {
-      double* column = X.col(j).data() + first;
-      for (std::size_t k = 0; k < count; ++k) column[k] = buffer[k * kNumFeatures + static_cast<std::size_t>(j)];
-    }
-  }, threads);
-  return X;
+  return detail::feature_matrix(data.size(), kNumFeatures, threads, [&](std::size_t i, double* row) {
+    auto where = [&] { return i < data.source.size() ? data.source[i] : "segment " + std::to_string(i); };
+    check_shape(data.signals[i], data.signals[i].rows() == kN && data.signals[i].cols() == kC ? "" : where());
+    if (!extract_into(data.signals[i], row)) check_finite(data.signals[i], where());
+  });
 }
 
 void MinMaxScaler::fit(const Eigen::MatrixXd& X) {

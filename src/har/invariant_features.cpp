@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "core/fftw_planner.hpp"
-#include "isense/core/parallel.hpp"
+#include "har/feature_matrix.hpp"
 
 namespace isense::har {
 namespace {
@@ -540,30 +540,13 @@ Eigen::VectorXd extract_invariant_features(const Segment& segment) {
 }
 
 Eigen::MatrixXd extract_invariant_features(const Dataset& data, unsigned threads) {
-  const std::size_t n = data.size();
-  Eigen::MatrixXd X(static_cast<Eigen::Index>(n), kNumInvariantFeatures);
-  // Blocks of consecutive segments per task, transposed into the column-major result
-  // column by column (contiguous writes), as extract_features does.
-  constexpr std::size_t kBlock = 16;
-  core::parallel_for((n + kBlock - 1) / kBlock, [&](std::size_t b) {
-    thread_local std::vector<double> buffer(kBlock * kNumInvariantFeatures);
-    const std::size_t first = b * kBlock, count = std::min(n, first + kBlock) - first;
-    for (std::size_t k = 0; k < count; ++k) {
-      const std::size_t i = first + k;
-      const Segment& s = data.signals[i];
-      auto where = [&] { return i < data.source.size() ? data.source[i] : "segment " + std::to_string(i); };
-      double* f = buffer.data() + k * kNumInvariantFeatures;
-      if (s.rows() != kN || s.cols() != kC) check_shape(s, where());
-      extract_into(s, f);
-      if (const int bad = first_non_finite(f); bad >= 0) throw_non_finite(s, bad, where());
-    }
-    for (int j = 0; j < kNumInvariantFeatures; ++j) {
-      double* column = X.col(j).data() + first;
-      for (std::size_t k = 0; k < count; ++k)
-        column[k] = buffer[k * kNumInvariantFeatures + static_cast<std::size_t>(j)];
-    }
-  }, threads);
-  return X;
+  return detail::feature_matrix(data.size(), kNumInvariantFeatures, threads, [&](std::size_t i, double* f) {
+    const Segment& s = data.signals[i];
+    auto where = [&] { return i < data.source.size() ? data.source[i] : "segment " + std::to_string(i); };
+    if (s.rows() != kN || s.cols() != kC) check_shape(s, where());
+    extract_into(s, f);
+    if (const int bad = first_non_finite(f); bad >= 0) throw_non_finite(s, bad, where());
+  });
 }
 
 }  // namespace isense::har
