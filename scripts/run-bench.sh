@@ -70,6 +70,10 @@ for line in "${REGISTRY[@]}"; do
   if "$exe" --benchmark_repetitions="$ISENSE_BENCH_REPETITIONS" \
       --benchmark_display_aggregates_only=true "${filter[@]}" \
       --benchmark_out="$out" --benchmark_out_format=json >&2; then
+    if [[ ! -s $out ]]; then  # ISENSE_BENCH_FILTER matched none of its benchmarks
+      echo "run-bench: $program: nothing matches ISENSE_BENCH_FILTER; skipped with its peer" >&2
+      continue
+    fi
     ours+=("$out")
   else
     echo "run-bench: $program failed" >&2
