@@ -169,24 +169,28 @@ std::string beyond_report(const Dataset& data, const BeyondReportOptions& o) {
   md += fmt::format("\n## What earned its place\n\nAgainst the most accurate inductive recipe, {} (inductive {:.2f} %, "
                     "calibrated {:.2f} %, {:.3f} ms per segment, {:.1f} s training):\n\n",
                     b.recipe, b.accuracy, cal[best].accuracy, b.predict_ms, b.train_seconds);
-  if (def == best)
-    md += fmt::format("- `{}` is **the default model** (`har train --recipe best`), {:.3f} ms per segment (target < 1 ms: "
-                      "{}).\n",
-                      b.recipe, b.predict_ms, b.predict_ms < 1.0 ? "met" : "**not met**");
+  const auto default_text = [](const TrackResult& r) {
+    return fmt::format("**the default model** (`har train --recipe best`), {:.3f} ms per segment (target < 1 ms: {})",
+                       r.predict_ms, r.predict_ms < 1.0 ? "met" : "**not met**");
+  };
+  if (def == best) md += fmt::format("- `{}` is {}.\n", b.recipe, default_text(b));
   for (std::size_t i = 0; i < recipes.size(); ++i) {
     if (i == best) continue;
     const double d_ind = ind[i].accuracy - b.accuracy, d_cal = cal[i].accuracy - cal[best].accuracy;
     std::string verdict;
     if (i == def)
-      verdict = fmt::format("**the default model** (`har train --recipe best`), {:.3f} ms per segment (target < 1 ms: {})",
-                            ind[i].predict_ms, ind[i].predict_ms < 1.0 ? "met" : "**not met**");
+      verdict = default_text(ind[i]);
     else if (std::find(recipes[best].combine.begin(), recipes[best].combine.end(), recipes[i].name) !=
              recipes[best].combine.end())
       verdict = "kept as a part of " + b.recipe;
-    else if (def < recipes.size() && ind[i].accuracy < ind[def].accuracy && cal[i].accuracy < cal[def].accuracy)
-      verdict = "not kept: less accurate than " + default_name + " on both tracks";
-    else
-      verdict = "better than " + default_name + " on a track; see the cost before choosing it";
+    else {
+      // Measured against the default when it ran, else against the most accurate recipe.
+      const std::size_t ref = def < recipes.size() ? def : best;
+      if (ind[i].accuracy < ind[ref].accuracy && cal[i].accuracy < cal[ref].accuracy)
+        verdict = "not kept: less accurate than " + recipes[ref].name + " on both tracks";
+      else
+        verdict = "more accurate than " + recipes[ref].name + " on a track; see the cost before choosing it";
+    }
     md += fmt::format("- `{}`: {:+.2f} points inductive, {:+.2f} calibrated, {} the prediction time, {} the "
                       "training time, {} the model size — {}.\n",
                       recipes[i].name, d_ind, d_cal, ratio(ind[i].predict_ms, b.predict_ms),
