@@ -25,6 +25,16 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+// accuracy and std from per_subject: the mean and population deviation over subjects.
+void set_mean_and_std(TrackResult& res) {
+  const auto g = static_cast<double>(res.per_subject.size());
+  const double mean = std::accumulate(res.per_subject.begin(), res.per_subject.end(), 0.0) / g;
+  double var = 0;
+  for (double a : res.per_subject) var += (a - mean) * (a - mean);
+  res.accuracy = mean;
+  res.std = std::sqrt(var / g);
+}
+
 bool has_probabilities(const std::string& name) {
   return name == "lda" || name == "rqda" || name == "xgb" || name == "rf" || name == "knn";
 }
@@ -365,11 +375,7 @@ TrackResult evaluate_track(const Dataset& data, const Eigen::MatrixXd& features,
   // scatter matrices is not what a user pays), so fold 0's real fit wins when measured.
   res.train_seconds = deploy_fit >= 0 ? deploy_fit : train_total / static_cast<double>(G);
   res.selection_seconds = select_total / static_cast<double>(G);
-  const double mean = std::accumulate(res.per_subject.begin(), res.per_subject.end(), 0.0) / static_cast<double>(G);
-  double var = 0;
-  for (double a : res.per_subject) var += (a - mean) * (a - mean);
-  res.accuracy = mean;
-  res.std = std::sqrt(var / static_cast<double>(G));
+  set_mean_and_std(res);
   return res;
 }
 
@@ -420,32 +426,35 @@ TrackResult combine_tracks(const Recipe& recipe, const std::vector<const TrackRe
     }
     res.per_subject[k] = 100.0 * ok / static_cast<double>(groups.rows[k].size());
   }
-  const double mean =
-      std::accumulate(res.per_subject.begin(), res.per_subject.end(), 0.0) / static_cast<double>(res.per_subject.size());
-  double var = 0;
-  for (double a : res.per_subject) var += (a - mean) * (a - mean);
-  res.accuracy = mean;
-  res.std = std::sqrt(var / static_cast<double>(res.per_subject.size()));
+  set_mean_and_std(res);
   return res;
 }
 
 TrackResult evaluate_recipe(const Dataset& data, std::map<std::string, Eigen::MatrixXd>& cache, const Recipe& recipe,
-                            Track track, const TrackOptions& options) {
+                            Track track, const TrackOptions& options, TrackMemo* memo) {
+  const auto key = std::make_pair(recipe.name, track);
+  if (memo)
+    if (auto it = memo->find(key); it != memo->end()) return it->second;
+  TrackResult res;
   if (!recipe.combine.empty()) {
     std::vector<TrackResult> parts;
     for (const auto& name : recipe.combine) {
       Recipe part = find_recipe(name);
       if (!part.combine.empty()) throw std::invalid_argument("recipe " + recipe.name + ": nested ensembles");
       part.options.seed = recipe.options.seed;
-      parts.push_back(evaluate_recipe(data, cache, part, track, options));
+      parts.push_back(evaluate_recipe(data, cache, part, track, options, memo));
     }
     std::vector<const TrackResult*> ptr;
     for (const auto& p : parts) ptr.push_back(&p);
-    return combine_tracks(recipe, ptr, data);
+    res = combine_tracks(recipe, ptr, data);
+  } else {
+    auto it = cache.find(recipe.feature_set);
+    if (it == cache.end())
+      it = cache.emplace(recipe.feature_set, extract_feature_set(recipe.feature_set, data, options.threads)).first;
+    res = evaluate_track(data, it->second, recipe, track, options);
   }
-  auto it = cache.find(recipe.feature_set);
-  if (it == cache.end()) it = cache.emplace(recipe.feature_set, extract_feature_set(recipe.feature_set, data, options.threads)).first;
-  return evaluate_track(data, it->second, recipe, track, options);
+  if (memo) (*memo)[key] = res;
+  return res;
 }
 
 ClassifierOptions select_options(const Dataset& data, const Eigen::MatrixXd& features, const Recipe& recipe,

@@ -53,36 +53,12 @@ std::string beyond_report(const Dataset& data, const BeyondReportOptions& o) {
   to.threads = o.threads;
   to.seed = o.seed;
   to.progress = o.progress;
-  // Results by recipe name and track, so that combined recipes reuse their parts' folds.
-  std::map<std::pair<std::string, Track>, TrackResult> done;
-  const auto run = [&](const Recipe& r, Track t, const TrackOptions& opt,
-                       std::map<std::pair<std::string, Track>, TrackResult>& memo) -> TrackResult {
-    const auto key = std::make_pair(r.name, t);
-    if (auto it = memo.find(key); it != memo.end()) return it->second;
-    TrackResult res;
-    if (r.combine.empty()) {
-      Recipe rr = r;
-      rr.options.seed = o.seed;
-      res = evaluate_recipe(data, features, rr, t, opt);
-    } else {
-      std::vector<TrackResult> parts;
-      for (const auto& name : r.combine) {
-        const auto pk = std::make_pair(name, t);
-        if (auto it = memo.find(pk); it != memo.end()) {
-          parts.push_back(it->second);
-          continue;
-        }
-        Recipe pr = find_recipe(name);
-        pr.options.seed = o.seed;
-        parts.push_back(evaluate_recipe(data, features, pr, t, opt));
-        memo[pk] = parts.back();
-      }
-      std::vector<const TrackResult*> ptr;
-      for (const auto& p : parts) ptr.push_back(&p);
-      res = combine_tracks(r, ptr, data);
-    }
-    memo[key] = res;
-    return res;
+  // Combined recipes reuse their parts' folds through the memo.
+  TrackMemo done;
+  const auto run = [&](const Recipe& r, Track t, const TrackOptions& opt, TrackMemo& memo) {
+    Recipe rr = r;
+    rr.options.seed = o.seed;
+    return evaluate_recipe(data, features, rr, t, opt, &memo);
   };
   std::vector<TrackResult> ind, cal;
   for (const auto& r : recipes) {
@@ -97,7 +73,7 @@ std::string beyond_report(const Dataset& data, const BeyondReportOptions& o) {
   shuffled.shuffle_test_labels = true;
   shuffled.measure_cost = false;
   const Recipe& br = recipes[best];
-  std::map<std::pair<std::string, Track>, TrackResult> leak_memo;
+  TrackMemo leak_memo;
   const TrackResult leak = run(br, Track::Inductive, shuffled, leak_memo);
   int changed = 0;
   for (Eigen::Index i = 0; i < leak.predictions.size(); ++i) changed += leak.predictions(i) != ind[best].predictions(i);

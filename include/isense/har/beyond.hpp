@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "isense/har/classifier.hpp"
@@ -91,10 +92,15 @@ TrackResult evaluate_track(const Dataset& data, const Eigen::MatrixXd& features,
 /// are recomputed from the vote against the parts' `labels`, which must agree.
 TrackResult combine_tracks(const Recipe& recipe, const std::vector<const TrackResult*>& parts, const Dataset& data);
 
+/// Results by recipe name and track, for one TrackOptions: combined recipes reuse the
+/// folds their parts already ran.
+using TrackMemo = std::map<std::pair<std::string, Track>, TrackResult>;
+
 /// Any recipe, combined ones included; features of each set are extracted once and kept
-/// in `cache` (keyed by feature-set name).
+/// in `cache` (keyed by feature-set name). With `memo`, results (the recipe's and its
+/// parts') are looked up there first and stored there.
 TrackResult evaluate_recipe(const Dataset& data, std::map<std::string, Eigen::MatrixXd>& cache, const Recipe& recipe,
-                            Track track, const TrackOptions& options = {});
+                            Track track, const TrackOptions& options = {}, TrackMemo* memo = nullptr);
 
 /// For `har train --recipe`: the recipe's hyper-parameters chosen by L1O over all subjects
 /// of the training data (the same nested rule, one level up). Returns the options to train with.
